@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.25)
+project(aerolpv VERSION 0.1.0 LANGUAGES CXX)
+
+# aerolpv: nonlinear B747 longitudinal flight dynamics and quasi-LPV modelling.
+# Layout: include/aerolpv/<area>/*.h (public API), src/<area>/*.cc (library),
+# apps/aerolpv (CLI), tests/<area> (GoogleTest), bench (Google Benchmark).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AEROLPV_WERROR "Treat warnings as errors" OFF)
+option(AEROLPV_BUILD_TESTS "Build the tests" ON)
+option(AEROLPV_BUILD_BENCH "Build the benchmarks" ON)
+option(AEROLPV_BUILD_PYTHON "Build the Python package" ON)
+option(AEROLPV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AEROLPV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+set(AEROLPV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(AEROLPV_WERROR)
+  list(APPEND AEROLPV_WARNINGS -Werror)
+endif()
+
+if(AEROLPV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------- library
+file(GLOB_RECURSE AEROLPV_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
+add_library(aerolpv ${AEROLPV_SOURCES})
+add_library(aerolpv::aerolpv ALIAS aerolpv)
+target_include_directories(aerolpv PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(aerolpv
+  PUBLIC Eigen3::Eigen Boost::headers fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO)
+target_compile_options(aerolpv PRIVATE ${AEROLPV_WARNINGS})
+set_target_properties(aerolpv PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Where the built-in aircraft data is found: the source tree (for the build
+# tree and tests) and the install prefix (for an installed aerolpv).
+target_compile_definitions(aerolpv PRIVATE
+  AEROLPV_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  AEROLPV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/data")
+
+# ---------------------------------------------------------------- CLI
+file(GLOB AEROLPV_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/aerolpv/*.cc)
+add_executable(aerolpv_cli ${AEROLPV_CLI_SOURCES})
+set_target_properties(aerolpv_cli PROPERTIES OUTPUT_NAME aerolpv)
+target_link_libraries(aerolpv_cli PRIVATE aerolpv CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_compile_options(aerolpv_cli PRIVATE ${AEROLPV_WARNINGS})
+target_compile_definitions(aerolpv_cli PRIVATE
+  AEROLPV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+install(TARGETS aerolpv aerolpv_cli)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aerolpv/data)
+
+# ---------------------------------------------------------------- tests
+if(AEROLPV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AEROLPV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+if(AEROLPV_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB AEROLPV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(AEROLPV_BENCH_SOURCES)
+  add_executable(aerolpv_bench ${AEROLPV_BENCH_SOURCES})
+  target_link_libraries(aerolpv_bench PRIVATE aerolpv benchmark::benchmark benchmark::benchmark_main OpenMP::OpenMP_CXX)
+  target_compile_definitions(aerolpv_bench PRIVATE AEROLPV_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()

@@ -1,0 +1,31 @@
+/// @file
+/// Which aerodynamic model to evaluate: the paper's reduced set (eqs. 23-26)
+/// or the complete Hanke build-up, and which CR-2144 corrections to apply.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace aerolpv {
+
+/// The aerodynamic coefficient set.
+enum class AeroModelKind {
+  kReduced,   ///< Marcos & Balas eqs. (23)-(26), plus the Cm_alphadot damping of eq. (22)
+  kComplete,  ///< Hanke build-up: + aeroelastic increments, load-factor relief,
+              ///< CL_alphadot, stabilizer lift and drag (flaps up, gear up)
+};
+
+/// Options of the aerodynamic model. Defaults: the paper's reduced model with
+/// the Hanke tables as published (see docs/data.md for why).
+struct AeroOptions {
+  AeroModelKind model = AeroModelKind::kReduced;
+  bool cruise_drag_correction = false;  ///< add the CR-2144 Fig. IX-6 drag fit dCD(CL*, M)
+  bool cm_mach_correction = false;      ///< add the CR-2144 Cm_alpha(M) fit dCm(alpha_w, M)
+};
+
+/// "reduced" or "complete".
+std::string_view to_string(AeroModelKind kind);
+/// Parses "reduced" / "complete". @throws InputError otherwise.
+AeroModelKind parse_aero_model_kind(std::string_view text);
+
+}  // namespace aerolpv

@@ -1,0 +1,133 @@
+/// @file
+/// The nonlinear longitudinal equations of motion of the B747 (Marcos & Balas
+/// 2001, eqs. 14-22), written once and templated on the scalar type, so that
+/// the same code gives values (double) and exact Jacobians (AD).
+///
+/// Body axes, x forward, z down, no wind, flat non-rotating Earth:
+///
+///     Fx = -qbar S (CD cos a - CL sin a) + N T cos(eps) - m g sin(th)      (20)
+///     Fz = -qbar S (CD sin a + CL cos a) - N T sin(eps) + m g cos(th)      (21)
+///     V'     = (Fx cos a + Fz sin a) / m                                  (14)
+///     alpha' = (-Fx sin a + Fz cos a) / (m V) + q                         (15)
+///     q'     = My / Iyy                                                   (16)
+///     theta' = q                                                          (17)
+///     h'     = V sin(theta - alpha)                                       (18-19)
+///     My = qbar S cbar [Cm_0.25 + CN (x_cg - x_ref)] + N T z_T            (22)
+///
+/// with CN = CL cos a + CD sin a, T the thrust per engine, eps the thrust-line
+/// inclination (nose-up) and z_T the thrust moment arm (thrust line below the
+/// cg: + thrust pitches the nose up). The lift and moment depend on alpha'
+/// and, in the complete model, on the load factor n_z = L / (m g); both are
+/// linear in them, so the loop is solved in closed form (docs/model.md).
+#pragma once
+
+#include "aerolpv/aero/aero_coefficients.h"
+#include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/model/state.h"
+
+namespace aerolpv {
+
+/// Quantities derived on the way to the state derivative (for output and
+/// for the quasi-LPV builders).
+template <class T>
+struct FlightQuantities {
+  T mach;
+  T dynamic_pressure_pa;
+  T cl;                ///< total lift coefficient
+  T cd;                ///< total drag coefficient
+  T cl_star;           ///< lift without control terms (drag-table argument)
+  T cm;                ///< aerodynamic pitching moment coefficient about the cg (no thrust)
+  T alpha_dot_rad_s;
+  T load_factor;       ///< n_z = L / (m g)
+  T flight_path_rad;   ///< gamma = theta - alpha
+  T density_kg_m3;
+};
+
+/// State derivative `xdot = f(x, u)` of the nonlinear model.
+/// `x` in SI (see state.h), `u` absolute controls (rad, rad, N per engine).
+/// Lookups outside the data range are counted in `counter`; `quantities`
+/// (optional) receives the derived quantities.
+template <class T>
+StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& opt,
+                                        const StateVector<T>& x, const InputVector<T>& u,
+                                        LookupCounter* counter = nullptr,
+                                        FlightQuantities<T>* quantities = nullptr) {
+  using std::cos;
+  using std::sin;
+  using S = StateIndex;
+  using I = InputIndex;
+  const AircraftParams& p = ac.params;
+  const double g = units::kStandardGravity;
+  const double m = p.mass_kg;
+
+  const T& alpha = x(S::kAlpha);
+  const T& q = x(S::kPitchRate);
+  const T& speed = x(S::kSpeed);
+  const T& theta = x(S::kPitch);
+  const T& altitude = x(S::kAltitude);
+  const T& thrust = u(I::kThrust);
+
+  const AtmosphereState<T> atm = isa(altitude);
+  const T qbar = 0.5 * atm.density_kg_m3 * speed * speed;
+  const T mach = speed / atm.speed_of_sound_m_s;
+  const T qs = qbar * p.wing_area_m2;
+  const T ca = cos(alpha), sa = sin(alpha);
+  const T cth = cos(theta), sth = sin(theta);
+  const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
+  const T thrust_total = static_cast<double>(p.engines) * thrust;
+
+  const AeroCondition<T> cond{alpha, q, speed, altitude, mach, u(I::kElevator), u(I::kStabilizer)};
+  const AeroTerms<T> at = aero_terms(ac, opt, cond, counter);
+
+  // alpha' = P - Q CL (eq. 15 with the aerodynamic part written via CL);
+  // CL = CL_static + dCL/dalphadot alpha' + dCL/dnz n_z, n_z = qS CL / (m g).
+  const T gamma = theta - alpha;
+  const T big_p = q + (-thrust_total * (sa * ceps + ca * seps) + m * g * cos(gamma)) / (m * speed);
+  const T big_q = qs / (m * speed);
+  const T cl = (at.cl_static + at.dcl_dalphadot * big_p) /
+               (1.0 + at.dcl_dalphadot * big_q - at.dcl_dnz * qs / (m * g));
+  const T alpha_dot = big_p - big_q * cl;
+  const T nz = qs * cl / (m * g);
+  const T cl_star = cl - at.cl_controls;
+  const T cd = drag_coefficient(ac, opt, cl_star, mach, alpha, u(I::kStabilizer), counter);
+
+  const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * sth;
+  const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * cth;
+
+  const T cn = cl * ca + cd * sa;
+  const T cm_ref = at.cm_static + at.dcm_dalphadot * alpha_dot + at.dcm_dnz * nz;
+  const T cm_aero = cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
+  const T my = qs * p.mean_chord_m * cm_aero + thrust_total * p.thrust_arm_m;
+
+  StateVector<T> xdot;
+  xdot(S::kAlpha) = (-fx * sa + fz * ca) / (m * speed) + q;
+  xdot(S::kPitchRate) = my / p.iyy_kg_m2;
+  xdot(S::kSpeed) = (fx * ca + fz * sa) / m;
+  xdot(S::kPitch) = q;
+  xdot(S::kAltitude) = speed * sin(gamma);
+
+  if (quantities) {
+    quantities->mach = mach;
+    quantities->dynamic_pressure_pa = qbar;
+    quantities->cl = cl;
+    quantities->cd = cd;
+    quantities->cl_star = cl_star;
+    quantities->cm = cm_aero;
+    quantities->alpha_dot_rad_s = alpha_dot;
+    quantities->load_factor = nz;
+    quantities->flight_path_rad = gamma;
+    quantities->density_kg_m3 = atm.density_kg_m3;
+  }
+  return xdot;
+}
+
+/// Thrust available per engine at a flight condition (N): idle and maximum,
+/// from the engine lapse tables times the sea-level static rating.
+struct ThrustLimits {
+  double idle_n;
+  double max_n;
+};
+ThrustLimits thrust_limits(const Aircraft& ac, double mach, double altitude_m,
+                           LookupCounter* counter = nullptr);
+
+}  // namespace aerolpv

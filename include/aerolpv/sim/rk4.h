@@ -1,0 +1,205 @@
+/// @file
+/// Fixed-step classic 4th-order Runge-Kutta integrator (RK4) on fixed-size
+/// Eigen vectors, with the same interface style as Dopri5.
+///
+/// The step is fitted to each interval: an interval of length L is covered by
+/// n = ceil(L / step_s) equal steps of L / n, so the interval end (an input
+/// discontinuity, the end of the run) is hit exactly. f at the end of each
+/// step is kept (it is the next step's first stage), so each step costs four
+/// rhs calls and a cubic Hermite dense output (error O(h^4)) is free.
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <string_view>
+#include <utility>
+
+#include <Eigen/Core>
+
+namespace aerolpv {
+
+/// Settings of Rk4.
+struct Rk4Options {
+  /// Nominal step, s (> 0); the step used is the largest <= step_s that
+  /// divides the interval into equal steps.
+  double step_s = 0.01;
+
+  /// Throws InputError naming the field when it is out of range.
+  void Validate() const;
+};
+
+/// Outcome of Rk4::Step and of integrate_rk4.
+enum class Rk4Status {
+  kOk,         ///< step taken
+  kNonFinite,  ///< the step produced a non-finite state or derivative (state kept)
+};
+
+/// Machine-readable name of an Rk4Status (`ok`, `non_finite`).
+std::string_view to_string(Rk4Status status);
+
+/// Work counters of an Rk4 stepper (same fields as Dopri5Counters).
+struct Rk4Counters {
+  long accepted_steps = 0;
+  long rejected_steps = 0;  ///< always 0 (fixed step)
+  long rhs_evaluations = 0;
+  double min_step_s = std::numeric_limits<double>::infinity();  ///< smallest step taken, s
+  double max_step_s = 0.0;                                       ///< largest step taken, s
+};
+
+/// Fixed-step RK4 stepper on `Eigen::Matrix<double, N, 1>`.
+template <int N>
+class Rk4 {
+ public:
+  static_assert(N > 0, "Rk4 needs a fixed, positive state dimension");
+  using Vec = Eigen::Matrix<double, N, 1>;
+
+  /// `options` must be valid.
+  explicit Rk4(const Rk4Options& options) : options_(options) {}
+
+  /// Starts an interval at (`t0`, `y0`) ending at `t_end` (> t0): evaluates
+  /// f(t0, y0) and fits the step to the interval.
+  template <class F>
+  void Initialize(F& f, double t0, const Vec& y0, double t_end) {
+    t_ = t0;
+    t_old_ = t0;
+    y_ = y0;
+    y_old_ = y0;
+    f(t_, y_, f_);
+    f_old_ = f_;
+    ++counters_.rhs_evaluations;
+    has_step_ = false;
+    Fit(t_end);
+  }
+
+  /// Makes one step towards `t_end` (> t(); normally the end given to
+  /// Initialize, a different one refits the step from t()). The last step
+  /// lands on `t_end` exactly.
+  template <class F>
+  Rk4Status Step(F& f, double t_end) {
+    assert(t_end > t_);
+    if (t_end != t_end_) Fit(t_end);
+    const double t_new =
+        (step_index_ + 1 >= num_steps_) ? t_end_ : t_start_ + static_cast<double>(step_index_ + 1) * h_;
+    const double h = t_new - t_;
+    const double half = 0.5 * h;
+    ytmp_ = y_ + half * f_;
+    f(t_ + half, ytmp_, k2_);
+    ytmp_ = y_ + half * k2_;
+    f(t_ + half, ytmp_, k3_);
+    ytmp_ = y_ + h * k3_;
+    f(t_new, ytmp_, k4_);
+    ytmp_ = y_ + (h / 6.0) * (f_ + 2.0 * (k2_ + k3_) + k4_);
+    f(t_new, ytmp_, k2_);  // f at the new point: next first stage and dense output
+    counters_.rhs_evaluations += 4;
+    if (!ytmp_.allFinite() || !k2_.allFinite()) return Rk4Status::kNonFinite;
+
+    ++counters_.accepted_steps;
+    counters_.min_step_s = std::min(counters_.min_step_s, h);
+    counters_.max_step_s = std::max(counters_.max_step_s, h);
+    t_old_ = t_;
+    y_old_ = y_;
+    f_old_ = f_;
+    t_ = t_new;
+    y_ = ytmp_;
+    f_ = k2_;
+    ++step_index_;
+    has_step_ = true;
+    return Rk4Status::kOk;
+  }
+
+  /// Cubic Hermite interpolant at `t` in [t_old(), t()] (before the first step: y()).
+  Vec DenseOutput(double t) const {
+    if (!has_step_) return y_;
+    const double h = t_ - t_old_;
+    const double s = (t - t_old_) / h;
+    const double s2 = s * s, s3 = s2 * s;
+    return (2.0 * s3 - 3.0 * s2 + 1.0) * y_old_ + ((s3 - 2.0 * s2 + s) * h) * f_old_ +
+           (3.0 * s2 - 2.0 * s3) * y_ + ((s3 - s2) * h) * f_;
+  }
+
+  double t() const { return t_; }              ///< current time, s
+  const Vec& y() const { return y_; }           ///< state at t()
+  const Vec& dydt() const { return f_; }        ///< f(t(), y())
+  double t_old() const { return t_old_; }      ///< start of the last step, s
+  const Vec& y_old() const { return y_old_; }   ///< state at t_old()
+  double fitted_step() const { return h_; }    ///< step used on this interval, s
+  const Rk4Counters& counters() const { return counters_; }
+  const Rk4Options& options() const { return options_; }
+
+ private:
+  void Fit(double t_end) {
+    t_start_ = t_;
+    t_end_ = t_end;
+    const double span = t_end - t_;
+    // 1e-9 relative slack: an interval of exactly k nominal steps gets k steps.
+    const double n = std::max(1.0, std::ceil(span / options_.step_s * (1.0 - 1e-9)));
+    num_steps_ = static_cast<long>(n);
+    h_ = span / n;
+    step_index_ = 0;
+  }
+
+  Rk4Options options_;
+  double t_ = 0.0, t_old_ = 0.0, t_start_ = 0.0, t_end_ = 0.0, h_ = 0.0;
+  long num_steps_ = 0, step_index_ = 0;
+  bool has_step_ = false;
+  Vec y_ = Vec::Zero(), y_old_ = Vec::Zero(), ytmp_ = Vec::Zero();
+  Vec f_ = Vec::Zero(), f_old_ = Vec::Zero(), k2_ = Vec::Zero(), k3_ = Vec::Zero(),
+      k4_ = Vec::Zero();
+  Rk4Counters counters_;
+};
+
+/// Result of integrate_rk4.
+struct Rk4Result {
+  Rk4Status status = Rk4Status::kOk;
+  double t_final = 0.0;  ///< time reached, s (t1 on success)
+  Rk4Counters counters;
+};
+
+/// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` (> t0) with fitted fixed
+/// steps, calling `observer(t, y_at_t)` for each of `output_times` (ascending,
+/// in [t0, t1]; Hermite dense output between steps). On return `y` holds the
+/// state at t_final. `options` are validated.
+template <int N, class F, class Observer>
+Rk4Result integrate_rk4(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1,
+                        const Rk4Options& options, std::span<const double> output_times,
+                        Observer&& observer) {
+  options.Validate();
+  Rk4Result result;
+  result.t_final = t0;
+  std::size_t k = 0;
+  for (; k < output_times.size() && output_times[k] <= t0; ++k) observer(t0, y);
+  if (!(t1 > t0)) return result;
+  Rk4<N> stepper(options);
+  stepper.Initialize(f, t0, y, t1);
+  while (stepper.t() < t1) {
+    const Rk4Status status = stepper.Step(f, t1);
+    if (status != Rk4Status::kOk) {
+      result.status = status;
+      break;
+    }
+    for (; k < output_times.size() && output_times[k] <= stepper.t(); ++k) {
+      if (output_times[k] == stepper.t()) {
+        observer(stepper.t(), stepper.y());
+      } else {
+        observer(output_times[k], stepper.DenseOutput(output_times[k]));
+      }
+    }
+  }
+  y = stepper.y();
+  result.t_final = stepper.t();
+  result.counters = stepper.counters();
+  return result;
+}
+
+/// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` without output.
+template <int N, class F>
+Rk4Result integrate_rk4(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1,
+                        const Rk4Options& options) {
+  return integrate_rk4<N>(std::forward<F>(f), t0, y, t1, options, std::span<const double>{},
+                          [](double, const Eigen::Matrix<double, N, 1>&) {});
+}
+
+}  // namespace aerolpv

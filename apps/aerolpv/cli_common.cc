@@ -1,0 +1,86 @@
+#include "cli_common.h"
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "aerolpv/aircraft/aircraft_loader.h"
+#include "aerolpv/core/validate.h"
+
+namespace aerolpv::cli {
+
+void AircraftOptions::add_to(CLI::App* app) {
+  app->add_option("--data-dir", data_dir,
+                  "Data directory holding b747/aircraft.json (default: built-in; or env AEROLPV_DATA_DIR)");
+  app->add_option("--aero", aero, "Aerodynamic model: reduced (paper eqs. 23-26) or complete (Hanke build-up)")
+      ->check(CLI::IsMember({"reduced", "complete"}));
+  app->add_flag("--drag-correction", drag_correction,
+                "Apply the CR-2144 Fig. IX-6 cruise drag correction (docs/data.md)");
+  app->add_flag("--cm-correction", cm_correction,
+                "Apply the CR-2144 Cm_alpha(Mach) correction to Cm_basic (docs/data.md)");
+  app->add_option("--mass-kg", mass_kg, "Aircraft mass, kg (default: data set)");
+  app->add_option("--iyy-kg-m2", iyy_kg_m2, "Pitch moment of inertia, kg m^2 (default: data set)");
+  app->add_option("--xcg", xcg_mac, "Centre of gravity, fraction of MAC (default: data set)");
+}
+
+std::shared_ptr<const Aircraft> AircraftOptions::load() const {
+  Aircraft ac = load_b747(data_dir);
+  if (mass_kg != 0.0) {
+    require_in_range("--mass-kg", mass_kg, 1e5, 5e5, "kg");
+    ac.params.mass_kg = mass_kg;
+  }
+  if (iyy_kg_m2 != 0.0) {
+    require_in_range("--iyy-kg-m2", iyy_kg_m2, 1e6, 1e9, "kg m^2");
+    ac.params.iyy_kg_m2 = iyy_kg_m2;
+  }
+  if (xcg_mac != -1.0) {
+    require_in_range("--xcg", xcg_mac, 0.05, 0.45);
+    ac.params.xcg_mac = xcg_mac;
+  }
+  if (drag_correction && !ac.tables.cd_cruise_correction) {
+    throw InputError("--drag-correction: this data set has no corrections.cd_cruise table");
+  }
+  if (cm_correction && !ac.tables.cm_mach_correction) {
+    throw InputError("--cm-correction: this data set has no corrections.cm_mach table");
+  }
+  return std::make_shared<const Aircraft>(std::move(ac));
+}
+
+AeroOptions AircraftOptions::aero_options() const {
+  AeroOptions o;
+  o.model = parse_aero_model_kind(aero);
+  o.cruise_drag_correction = drag_correction;
+  o.cm_mach_correction = cm_correction;
+  return o;
+}
+
+void FlightPointOptions::add_to(CLI::App* app, bool required) {
+  auto* a = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper: 2.29)");
+  auto* v = app->add_option("--speed", speed_m_s, "True airspeed, m/s (paper: 203)");
+  auto* h = app->add_option("--altitude", altitude_m, "Altitude, m (paper: 7000)");
+  if (required) {
+    a->required();
+    v->required();
+    h->required();
+  }
+}
+
+std::atomic<bool>& interrupt_flag() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+namespace {
+extern "C" void on_interrupt(int) { interrupt_flag().store(true); }
+}  // namespace
+
+void install_interrupt_handler() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
+void print_json_line(const std::string& dumped) {
+  std::cout << dumped << std::endl;
+}
+
+}  // namespace aerolpv::cli

@@ -1,0 +1,61 @@
+/// @file
+/// Pieces every aerolpv subcommand shares: the aircraft and aero options, the
+/// flight point, the interrupt flag, and the command registry used by main.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "aerolpv/aero/aero_options.h"
+#include "aerolpv/aircraft/aircraft.h"
+
+namespace aerolpv::cli {
+
+/// A registered subcommand: its CLI11 app and the function that runs it
+/// (returns the process exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Options that select and modify the aircraft and its aerodynamics.
+struct AircraftOptions {
+  std::string data_dir;              ///< empty: built-in data (default_data_dir())
+  std::string aero = "reduced";      ///< reduced | complete
+  bool drag_correction = false;
+  bool cm_correction = false;
+  double mass_kg = 0.0;              ///< 0: from the data
+  double iyy_kg_m2 = 0.0;            ///< 0: from the data
+  double xcg_mac = -1.0;             ///< < 0: from the data
+
+  void add_to(CLI::App* app);
+  /// Loads the aircraft with the overrides applied. @throws DataError, InputError.
+  std::shared_ptr<const Aircraft> load() const;
+  AeroOptions aero_options() const;
+};
+
+/// The flight point `(alpha, V, h)` in user units.
+struct FlightPointOptions {
+  double alpha_deg = 2.29;
+  double speed_m_s = 203.0;
+  double altitude_m = 7000.0;
+  void add_to(CLI::App* app, bool required);
+};
+
+/// Set by SIGINT/SIGTERM; long commands poll it and stop cleanly.
+std::atomic<bool>& interrupt_flag();
+/// Installs the SIGINT/SIGTERM handlers that set interrupt_flag().
+void install_interrupt_handler();
+
+/// Prints one JSON object on one line to stdout.
+void print_json_line(const std::string& dumped);
+
+Command register_trim(CLI::App& app);
+Command register_simulate(CLI::App& app);
+
+}  // namespace aerolpv::cli

@@ -1,0 +1,142 @@
+/// @file
+/// Time simulation of a DynamicModel from a trim point under input signals:
+/// options, result, summary and the `simulate` entry point.
+///
+/// The run is split into segments between the input discontinuities (every
+/// breakpoint of the signals); the integrator is restarted at each, so steps
+/// and pulses are applied exactly. Output samples are taken at k / rate
+/// (t = 0 and the end included) from the integrator's dense output. A run
+/// that cannot finish (the model asks to stop, the step collapses, the state
+/// becomes non-finite, the caller cancels) is reported in the summary status
+/// with the samples up to that point; it never throws.
+#pragma once
+
+#include <atomic>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/model/dynamic_model.h"
+#include "aerolpv/model/state.h"
+#include "aerolpv/sim/signals.h"
+
+namespace aerolpv {
+
+/// Which integrator `simulate` uses.
+enum class IntegratorKind {
+  kDopri5,  ///< adaptive Dormand-Prince 5(4) with dense output (default)
+  kRk4,     ///< classic RK4 with a fixed step fitted to each segment
+};
+
+/// `dopri5` or `rk4`.
+std::string_view to_string(IntegratorKind kind);
+/// Parses `dopri5` or `rk4`; throws InputError quoting `name` otherwise.
+IntegratorKind parse_integrator_kind(std::string_view name);
+
+/// Settings of `simulate`.
+struct SimulationOptions {
+  IntegratorKind integrator = IntegratorKind::kDopri5;
+  /// Simulated time, s, in (0, 1e6].
+  double duration_s = 60.0;
+  /// Output sample rate, Hz, in (0, 1e4]; samples at k / rate and at the end
+  /// (at most 1e7 samples).
+  double output_rate_hz = 10.0;
+  /// DOPRI5 relative tolerance, in [1e-14, 1].
+  double rtol = 1e-8;
+  /// DOPRI5 absolute tolerance, state-scaled: state i uses
+  /// atol * max(1, |x0_i|) in its own SI unit, where x0 is the initial state.
+  /// So it is absolute for the angles and rates (rad, rad/s) and relative to
+  /// the trim value for speed (m/s) and altitude (m). In (0, 1].
+  double atol = 1e-10;
+  /// Largest DOPRI5 step, s (> 0, finite).
+  double max_step_s = 1.0;
+  /// Smallest DOPRI5 step, s (> 0, < max_step_s); below it the run ends with
+  /// SimulationStatus::kStepSizeCollapse.
+  double min_step_s = 1e-10;
+  /// Nominal RK4 step, s (> 0; at most 1e9 steps per run).
+  double fixed_step_s = 0.01;
+
+  /// Throws InputError naming the first field that is out of range.
+  void Validate() const;
+};
+
+/// How a simulation ended.
+enum class SimulationStatus {
+  kCompleted,         ///< reached duration_s
+  kStoppedByModel,    ///< the model set EvalDiagnostics::stop_requested
+  kStepSizeCollapse,  ///< DOPRI5 needed a step below min_step_s
+  kNonFiniteState,    ///< the state or its derivative became NaN/inf
+  kInterrupted,       ///< the cancel flag was set
+};
+
+/// `completed`, `stopped_by_model`, `step_size_collapse`, `non_finite_state`, `interrupted`.
+std::string_view to_string(SimulationStatus status);
+
+/// What happened in a simulation (Ceres-style summary).
+struct SimulationSummary {
+  SimulationStatus status = SimulationStatus::kCompleted;
+  std::string message;     ///< one line: why the run ended
+  std::string model_name;  ///< DynamicModel::name()
+  SimulationOptions options;  ///< the options used
+
+  double final_time_s = 0.0;  ///< last time with a valid state, s
+  long output_samples = 0;    ///< samples in the result
+  long segments = 0;          ///< integrator (re)starts: input discontinuities + 1
+
+  long accepted_steps = 0;
+  long rejected_steps = 0;     ///< always 0 for RK4
+  long rhs_evaluations = 0;    ///< calls of DynamicModel::derivatives by the integrator
+  double min_step_s = 0.0;     ///< smallest accepted step, s (0 when no step was made)
+  double max_step_s = 0.0;     ///< largest accepted step, s (0 when no step was made)
+
+  long clamped_lookups = 0;         ///< from EvalDiagnostics
+  std::string first_clamped_table;  ///< from EvalDiagnostics (empty: none)
+  long trim_failures = 0;           ///< from EvalDiagnostics
+  /// Time of the first trim failure, s; NaN when there was none (reported as
+  /// "none" / JSON null, never as NaN).
+  double first_trim_failure_time_s = std::numeric_limits<double>::quiet_NaN();
+
+  double wall_time_s = 0.0;  ///< elapsed real time of simulate(), s
+
+  /// True when status == kCompleted.
+  bool completed() const { return status == SimulationStatus::kCompleted; }
+  /// One line: status, time reached, samples, steps, rhs evaluations.
+  std::string BriefReport() const;
+  /// Multi-line table of every field.
+  std::string FullReport() const;
+  /// Every field as JSON: the options under "options", the step sizes used
+  /// as "min_step_used_s" / "max_step_used_s"; non-finite numbers, empty
+  /// names and step sizes of a run without steps are null (never NaN).
+  nlohmann::json to_json() const;
+};
+
+/// Samples of a simulation: time_s[k], states[k] and the absolute inputs
+/// inputs[k] (trim + increment; at a discontinuity the value after it).
+struct SimulationResult {
+  std::vector<double> time_s;
+  std::vector<StateVectord> states;
+  std::vector<InputVectord> inputs;
+  SimulationSummary summary;
+};
+
+/// Simulates `model` from state `x0` for options.duration_s seconds with the
+/// inputs `u_trim + signals.increment_at(t)`.
+///
+/// The integrator is restarted at every discontinuity of `signals` in
+/// (0, duration_s); within a segment the model sees the segment's own input
+/// (also at its end point). Output is sampled at k / output_rate_hz and at the
+/// end; a sample at a discontinuity shows the input after it (the sample at
+/// duration_s shows the input of the last segment). The run stops early, with
+/// the samples so far, when the model sets `diag.stop_requested`, the step
+/// size collapses, the state becomes non-finite, or `*cancel` becomes true
+/// (checked after every step). Throws InputError for invalid options or a
+/// non-finite x0 or u_trim.
+SimulationResult simulate(const DynamicModel& model, const StateVectord& x0,
+                          const InputVectord& u_trim, const InputSignals& signals,
+                          const SimulationOptions& options,
+                          const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace aerolpv

@@ -20,7 +20,10 @@ enum class AeroModelKind {
 struct AeroOptions {
   AeroModelKind model = AeroModelKind::kReduced;
   bool cruise_drag_correction = false;  ///< add the CR-2144 Fig. IX-6 drag fit dCD(CL*, M)
-  bool cm_mach_correction = false;      ///< add the CR-2144 Cm_alpha(M) fit dCm(alpha_w, M)
+  /// Add the CR-2144 Cm_alpha(M) fit dCm(alpha_w, M). Fitted to the flexible
+  /// airplane, so it belongs with the complete model; with the reduced model it
+  /// makes Cm_alpha worse (docs/data.md, section 3).
+  bool cm_mach_correction = false;
 };
 
 /// "reduced" or "complete".

@@ -51,6 +51,14 @@ AeroOptions AircraftOptions::aero_options() const {
   o.model = parse_aero_model_kind(aero);
   o.cruise_drag_correction = drag_correction;
   o.cm_mach_correction = cm_correction;
+  if (cm_correction && o.model == AeroModelKind::kReduced) {
+    static bool warned = false;
+    if (!warned) {
+      std::cerr << "aerolpv: warning: --cm-correction was fitted to the flexible airplane (--aero complete); "
+                   "with the reduced model it makes Cm_alpha worse (docs/data.md)" << std::endl;
+      warned = true;
+    }
+  }
   return o;
 }
 

@@ -24,6 +24,7 @@
 #pragma GCC diagnostic ignored "-Wpedantic"
 #pragma GCC diagnostic ignored "-Wunused-parameter"
 #include <coin/ClpSimplex.hpp>
+#include <coin/ClpDualRowDantzig.hpp>
 #include <coin/ClpSolve.hpp>
 #include <coin/CoinFinite.hpp>
 #include <coin/CoinPackedMatrix.hpp>
@@ -48,8 +49,6 @@ double equality_tolerance(double F) { return kDecompositionEqualityTol * (1.0 + 
 double elapsed_s(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
-
-std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 /// A JSON number, or null for NaN/inf (nlohmann dumps those as null anyway;
 /// being explicit keeps the in-memory json the same as the parsed one).
@@ -229,6 +228,50 @@ std::string clp_status_text(int status, int secondary) {
   return text;
 }
 
+/// The closed form (header comment) for validated input.
+DecompositionPointResult closed_form(const Eigen::VectorXd& eta, double F,
+                                     const Eigen::VectorXd& f_eq, double gamma,
+                                     const Eigen::VectorXd& s, double tol) {
+  if (point_is_degenerate(eta, s, tol)) return degenerate_result(eta, F, f_eq, s, tol);
+  const Eigen::Index n = eta.size();
+  const double r = -signed_residual(f_eq, eta, F);  // F - f_eq . eta (inactive terms included)
+  double W = 0.0;
+  double E = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!is_active(eta, s, i, tol)) continue;
+    W += gamma * std::abs(f_eq[i]) * std::abs(eta[i]);
+    E += std::abs(eta[i]);
+  }
+  const double eps = std::max(0.0, (std::abs(r) - W) / E);
+  // t = |r| / (W + eps E): exactly 1 when |r| > W (then W + eps E = |r|).
+  double t = 0.0;
+  if (std::abs(r) > W) {
+    t = 1.0;
+  } else if (W > 0.0) {
+    t = std::abs(r) / W;
+  }
+  const double sign_r = r > 0.0 ? 1.0 : (r < 0.0 ? -1.0 : 0.0);
+  DecompositionPointResult result;
+  result.f = f_eq;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!is_active(eta, s, i, tol)) continue;
+    const double sign_eta = eta[i] > 0.0 ? 1.0 : -1.0;
+    result.f[i] += t * sign_r * sign_eta * (gamma * std::abs(f_eq[i]) + eps);
+  }
+  result.polished = polish_point(result.f, eta, F, s, tol);
+  result.eps = eps;
+  result.equality_residual = std::abs(signed_residual(result.f, eta, F));
+  result.status = LpStatus::Optimal;
+  result.message = fmt::format("closed form: r = {:.6g}, W = {:.6g}, E = {:.6g}{}", r, W, E,
+                               std::abs(r) <= W ? " (|r| <= W: eps = 0, f not unique)" : "");
+  if (result.equality_residual > equality_tolerance(F)) {
+    result.status = LpStatus::SolverError;
+    result.message += fmt::format("; the equality misses by {:.3g} (> tolerance {:.3g})",
+                                  result.equality_residual, equality_tolerance(F));
+  }
+  return result;
+}
+
 /// Input of the shared LP, already validated. f_eq has P rows or 1 row.
 struct GridInput {
   const Eigen::MatrixXd& eta;
@@ -250,6 +293,21 @@ Eigen::VectorXd f_eq_row(const Eigen::MatrixXd& f_eq, Eigen::Index p) {
 }
 
 /// Builds and solves the grid LP (P = 1 and no edges is the per-point LP).
+///
+/// Implementation notes (measured on tensor grids of the lift-like row of the
+/// tests, 1000-2000 points):
+///  * Scaled variables and rows as in the header comment.
+///  * Every free column gets a box that is never active at an optimum:
+///    |f_i - f_eq,i| <= w_i + B and eps <= B, with B >= J(f0), the objective of
+///    the closed-form per-point solution f0 (feasible, so any optimum has
+///    eps_p <= J* <= J(f0)). Boxed columns let the dual simplex start dual
+///    feasible without a composite phase for free variables.
+///  * Dantzig dual pricing: the basis of the coupled grid LP fills in (3-D grid
+///    incidence), and steepest edge's extra solve per iteration costs more than
+///    the iterations it saves.
+///  * CLP solves its internally scaled copy; if the unscaled solution then
+///    violates a tolerance (secondary status 2-4), it is cleaned up by the
+///    primal simplex on the unscaled problem from the optimal basis.
 GridDecompositionSummary solve_grid(const GridInput& in) {
   const auto t_setup = std::chrono::steady_clock::now();
   GridDecompositionSummary out;
@@ -296,14 +354,33 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
 
   // Value scale c: every row's right-hand side becomes O(1).
   double c = 0.0;
+  double max_f_eq = 0.0;
   for (Eigen::Index p = 0; p < P; ++p) {
     c = std::max(c, std::abs(in.F[p]));
     for (Eigen::Index i = 0; i < n; ++i) {
       const double fe = in.f_eq.rows() == 1 ? in.f_eq(0, i) : in.f_eq(p, i);
       c = std::max(c, std::abs(fe) * s[i]);
+      max_f_eq = std::max(max_f_eq, std::abs(fe));
     }
   }
   if (!(c > 0.0) || !std::isfinite(c)) c = 1.0;
+
+  // The a-priori box B >= J(f0) (see above), with a margin for rounding.
+  double B = 0.0;
+  {
+    Eigen::MatrixXd f0(P, n);
+    double sum_eps0 = 0.0;
+    for (Eigen::Index p = 0; p < P; ++p) {
+      const Eigen::VectorXd eta_p = in.eta.row(p).transpose();
+      const DecompositionPointResult r0 =
+          closed_form(eta_p, in.F[p], f_eq_row(in.f_eq, p), in.gamma, s, in.tol);
+      f0.row(p) = r0.f.transpose();
+      sum_eps0 += r0.eps;
+    }
+    const double J0 = sum_eps0 + (with_edges ? in.lambda * total_variation(f0, in.edges) : 0.0);
+    B = 1.01 * J0 + 1e-6 * (1.0 + max_f_eq);
+  }
+  const bool box = std::isfinite(B);
 
   // Layout. Columns: per point [x_f (n), x_eps]; per edge and component [d+, d-].
   // Rows: per point [equality, n upper, n lower]; per edge and component one equality.
@@ -317,8 +394,14 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
   const int ncols = static_cast<int>(ncols_ll);
   const int nrows = static_cast<int>(nrows_ll);
   const int ni = static_cast<int>(n);
-  auto fcol = [ni](Eigen::Index p, Eigen::Index i) { return static_cast<int>(p) * (ni + 1) + static_cast<int>(i); };
+  const int Pi = static_cast<int>(P);
+  auto fcol = [ni](Eigen::Index p, Eigen::Index i) {
+    return static_cast<int>(p) * (ni + 1) + static_cast<int>(i);
+  };
   auto ecol = [ni](Eigen::Index p) { return static_cast<int>(p) * (ni + 1) + ni; };
+  auto dcol = [ni, Pi](Eigen::Index e, Eigen::Index i) {
+    return Pi * (ni + 1) + 2 * (static_cast<int>(e) * ni + static_cast<int>(i));
+  };
   const double big = COIN_DBL_MAX;
 
   std::vector<int> trow;
@@ -339,12 +422,11 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
   std::vector<double> rowub(static_cast<std::size_t>(nrows), big);
 
   for (Eigen::Index p = 0; p < P; ++p) {
-    const auto pu = static_cast<std::size_t>(p);
     const int base_r = static_cast<int>(p) * (2 * ni + 1);
     const int ec = ecol(p);
     const auto ecu = static_cast<std::size_t>(ec);
     collb[ecu] = 0.0;
-    colub[ecu] = out.degenerate[pu] ? 0.0 : big;
+    colub[ecu] = out.degenerate[static_cast<std::size_t>(p)] ? 0.0 : (box ? B * s_max / c : big);
     obj[ecu] = 1.0;
     double rhs = in.F[p];
     bool any_active = false;
@@ -355,8 +437,12 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
       const auto fcu = static_cast<std::size_t>(fc);
       const double eta_pi = in.eta(p, i);
       if (std::abs(eta_pi / s[i]) > in.tol) {
-        add(base_r, fc, (eta_pi / s[i]));
+        add(base_r, fc, eta_pi / s[i]);
         any_active = true;
+        if (box) {
+          collb[fcu] = (fe - w - B) * s[i] / c;
+          colub[fcu] = (fe + w + B) * s[i] / c;
+        }
       } else {
         collb[fcu] = colub[fcu] = fe * s[i] / c;  // held at f_eq
         rhs -= fe * eta_pi;
@@ -377,8 +463,8 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
   for (Eigen::Index e = 0; e < E; ++e) {
     const auto [p, q] = in.edges[static_cast<std::size_t>(e)];
     for (Eigen::Index i = 0; i < n; ++i) {
-      const int r = static_cast<int>(P) * (2 * ni + 1) + static_cast<int>(e) * ni + static_cast<int>(i);
-      const int dp = static_cast<int>(P) * (ni + 1) + 2 * (static_cast<int>(e) * ni + static_cast<int>(i));
+      const int r = Pi * (2 * ni + 1) + static_cast<int>(e) * ni + static_cast<int>(i);
+      const int dp = dcol(e, i);
       add(r, fcol(p, i), 1.0);
       add(r, fcol(q, i), -1.0);
       add(r, dp, -1.0);
@@ -396,12 +482,15 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
                                 static_cast<CoinBigIndex>(tval.size()));
   ClpSimplex model;
   model.setLogLevel(0);
-  model.messageHandler()->setLogLevel(0);
   model.loadProblem(matrix, collb.data(), colub.data(), obj.data(), rowlb.data(), rowub.data());
   model.setPrimalTolerance(kPrimalTol);
   model.setDualTolerance(kDualTol);
   if (in.max_iterations > 0) model.setMaximumIterations(in.max_iterations);
   if (in.max_seconds > 0.0) model.setMaximumSeconds(in.max_seconds);
+  {
+    ClpDualRowDantzig dantzig;
+    model.setDualRowPivotAlgorithm(dantzig);  // CLP keeps a clone
+  }
   out.num_rows = nrows;
   out.num_columns = ncols;
   out.num_nonzeros = static_cast<long>(matrix.getNumElements());
@@ -416,11 +505,20 @@ GridDecompositionSummary solve_grid(const GridInput& in) {
   } else {
     model.dual();
   }
+  int iterations = model.numberIterations();
+  bool cleaned = false;
+  if (model.status() == 0 && model.secondaryStatus() != 0) {
+    model.scaling(0);
+    model.primal();
+    iterations += model.numberIterations();
+    cleaned = true;
+  }
   out.solve_time_s = elapsed_s(t_solve);
-  out.iterations = model.numberIterations();
+  out.iterations = iterations;
   const int clp_status = model.status();
   out.status = map_clp_status(clp_status);
   std::string clp_text = clp_status_text(clp_status, model.secondaryStatus());
+  if (cleaned) clp_text += " after an unscaled clean-up";
 
   const double* x = model.primalColumnSolution();
   if (x == nullptr) {
@@ -565,45 +663,7 @@ DecompositionPointResult decompose_point_closed_form(const Eigen::VectorXd& eta,
                                                      const DecompositionPointOptions& options) {
   validate_point_input(eta, F, f_eq, options);
   const Eigen::VectorXd s = resolve_scales("DecompositionPointOptions", options.scales, eta.size());
-  const double tol = options.degenerate_tol;
-  if (point_is_degenerate(eta, s, tol)) return degenerate_result(eta, F, f_eq, s, tol);
-
-  const Eigen::Index n = eta.size();
-  const double r = -signed_residual(f_eq, eta, F);  // F - f_eq . eta (inactive terms included)
-  double W = 0.0;
-  double E = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!is_active(eta, s, i, tol)) continue;
-    W += options.gamma * std::abs(f_eq[i]) * std::abs(eta[i]);
-    E += std::abs(eta[i]);
-  }
-  const double eps = std::max(0.0, (std::abs(r) - W) / E);
-  double t = 0.0;
-  if (std::abs(r) > W) {
-    t = 1.0;
-  } else if (W > 0.0) {
-    t = std::abs(r) / W;
-  }
-  const double sign_r = r > 0.0 ? 1.0 : (r < 0.0 ? -1.0 : 0.0);
-  DecompositionPointResult result;
-  result.f = f_eq;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!is_active(eta, s, i, tol)) continue;
-    const double sign_eta = eta[i] > 0.0 ? 1.0 : -1.0;
-    result.f[i] += t * sign_r * sign_eta * (options.gamma * std::abs(f_eq[i]) + eps);
-  }
-  result.polished = polish_point(result.f, eta, F, s, tol);
-  result.eps = eps;
-  result.equality_residual = std::abs(signed_residual(result.f, eta, F));
-  result.status = LpStatus::Optimal;
-  result.message = fmt::format("closed form: r = {:.6g}, W = {:.6g}, E = {:.6g}{}", r, W, E,
-                               std::abs(r) <= W ? " (|r| <= W: eps = 0, f not unique)" : "");
-  if (result.equality_residual > equality_tolerance(F)) {
-    result.status = LpStatus::SolverError;
-    result.message += fmt::format("; the equality misses by {:.3g} (> tolerance {:.3g})",
-                                  result.equality_residual, equality_tolerance(F));
-  }
-  return result;
+  return closed_form(eta, F, f_eq, options.gamma, s, options.degenerate_tol);
 }
 
 std::string DecompositionPointResult::BriefReport() const {

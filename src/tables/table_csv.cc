@@ -60,9 +60,11 @@ double parse_number(std::string_view cell, const std::string& source, int line) 
   double value = 0.0;
   const char* first = cell.data();
   const char* last = cell.data() + cell.size();
-  if (!cell.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
+  // from_chars rejects a leading '+': accept one, but not "+-1" or "++1".
+  if (!cell.empty() && *first == '+') ++first;
+  const bool sign_after_plus = first != cell.data() && first != last && (*first == '+' || *first == '-');
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (cell.empty() || ec != std::errc() || ptr != last) {
+  if (cell.empty() || sign_after_plus || ec != std::errc() || ptr != last) {
     throw DataError(fmt::format("{}:{}: '{}' is not a number", source, line, cell));
   }
   if (!std::isfinite(value)) {

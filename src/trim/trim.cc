@@ -1,6 +1,7 @@
 #include "aerolpv/trim/trim.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <Eigen/LU>
@@ -12,109 +13,136 @@
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
+#include "trim_solver.h"
 
 namespace aerolpv {
 namespace {
 
 using units::kDegToRad;
 using units::kRadToDeg;
-using Ad3 = AutoDiffN<3>;
+using trim_internal::GuessList;
+using trim_internal::PhysicsEstimate;
+using trim_internal::SolveOutcome;
+using trim_internal::TrimProblem;
 
-/// Level-flight state at (alpha, V, h): q = 0, theta = alpha.
-StateVectord level_state(double alpha, double speed, double altitude) {
-  StateVectord x;
-  x(StateIndex::kAlpha) = alpha;
-  x(StateIndex::kPitchRate) = 0.0;
-  x(StateIndex::kSpeed) = speed;
-  x(StateIndex::kPitch) = alpha;
-  x(StateIndex::kAltitude) = altitude;
-  return x;
-}
+constexpr double kMaxGammaRad = 30.0 * kDegToRad;
+constexpr double kMinLoadFactor = -1.0;
+constexpr double kMaxLoadFactor = 4.0;
 
-/// Scale factors of the residual rows [V', alpha', q'] to g units.
-Eigen::Vector3d residual_scales(const Aircraft& ac, double speed) {
-  const double g = units::kStandardGravity;
-  const AircraftParams& p = ac.params;
-  return {1.0 / g, speed / g, p.iyy_kg_m2 / (p.mass_kg * g * p.mean_chord_m)};
-}
-
-/// Unknowns are scaled to order one: controls in rad, thrust in units of
-/// the weight per engine.
-double thrust_scale(const Aircraft& ac) {
-  return ac.params.mass_kg * units::kStandardGravity / ac.params.engines;
-}
-
-struct Evaluation {
-  Eigen::Vector3d r;
-  Eigen::Matrix3d j;  // dr / d(scaled unknowns)
-};
-
-Evaluation evaluate(const Aircraft& ac, const AeroOptions& aero, const StateVectord& x,
-                    const Eigen::Vector3d& z, double t_scale) {
-  StateVector<Ad3> xa;
-  for (int i = 0; i < kNumStates; ++i) xa(i) = Ad3(x(i));
-  InputVector<Ad3> ua;
-  ua(InputIndex::kElevator) = make_variable<Ad3>(z(0), 3, 0);
-  ua(InputIndex::kStabilizer) = make_variable<Ad3>(z(1), 3, 1);
-  ua(InputIndex::kThrust) = make_variable<Ad3>(z(2), 3, 2) * t_scale;
-  const StateVector<Ad3> f = longitudinal_derivatives<Ad3>(ac, aero, xa, ua);
-  const Eigen::Vector3d s = residual_scales(ac, x(StateIndex::kSpeed));
-  const Ad3 rows[3] = {f(StateIndex::kSpeed), f(StateIndex::kAlpha), f(StateIndex::kPitchRate)};
-  Evaluation e;
-  for (int i = 0; i < 3; ++i) {
-    e.r(i) = rows[i].value() * s(i);
-    e.j.row(i) = rows[i].derivatives().transpose() * s(i);
+/// Throws InputError unless lo <= value <= hi, with the angles shown in
+/// degrees rounded for reading (no 3.0000000000000004).
+void require_angle_in_range(std::string_view name, double value_rad, double lo_rad, double hi_rad) {
+  require_finite(name, value_rad);
+  if (value_rad < lo_rad || value_rad > hi_rad) {
+    throw InputError(fmt::format("{} = {:.6g} deg is outside the allowed range [{:.6g}, {:.6g}] deg", name,
+                                 value_rad * kRadToDeg, lo_rad * kRadToDeg, hi_rad * kRadToDeg));
   }
-  return e;
 }
 
-struct NewtonOutcome {
-  Eigen::Vector3d z;
-  double norm;
-  int iterations;
-  bool converged;
-};
+void require_effector_value(const Aircraft& ac, FixedEffector fixed, double value_rad) {
+  const AircraftLimits& l = ac.limits;
+  if (fixed == FixedEffector::kElevator) {
+    require_angle_in_range("fixed elevator", value_rad, l.elevator_min_rad, l.elevator_max_rad);
+  } else {
+    require_angle_in_range("fixed stabilizer", value_rad, l.stabilizer_min_rad, l.stabilizer_max_rad);
+  }
+}
 
-NewtonOutcome newton(const Aircraft& ac, const AeroOptions& aero, const StateVectord& x,
-                     Eigen::Vector3d z, double t_scale, const TrimOptions& opt) {
-  Evaluation e = evaluate(ac, aero, x, z, t_scale);
-  double norm = e.r.norm();
-  int it = 0;
-  for (; it < opt.max_iterations && norm > opt.tolerance && std::isfinite(norm); ++it) {
-    Eigen::FullPivLU<Eigen::Matrix3d> lu(e.j);
-    if (lu.rank() < 3) break;
-    const Eigen::Vector3d step = lu.solve(-e.r);
-    double lambda = 1.0;
-    bool improved = false;
-    while (lambda > 1e-6) {
-      const Eigen::Vector3d trial = z + lambda * step;
-      Evaluation et = evaluate(ac, aero, x, trial, t_scale);
-      const double n = et.r.norm();
-      if (std::isfinite(n) && n < (1.0 - 1e-4 * lambda) * norm) {
-        z = trial;
-        e = et;
-        norm = n;
-        improved = true;
-        break;
-      }
-      lambda *= 0.5;
+/// The alpha-free problem (conventional, climb, pull-up) and its guesses.
+TrimResult solve_alpha_free(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                            double altitude_m, double gamma_rad, double pitch_rate_rad_s,
+                            FixedEffector fixed, double fixed_value_rad, TrimMode mode,
+                            const TrimOptions& options) {
+  TrimProblem prob;
+  prob.speed_m_s = speed_m_s;
+  prob.altitude_m = altitude_m;
+  prob.gamma_rad = gamma_rad;
+  prob.pitch_rate_rad_s = pitch_rate_rad_s;
+  prob.alpha_free = true;
+  prob.fixed = fixed;
+  prob.fixed_value_rad = fixed_value_rad;
+  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
+  prob.alpha_lo_rad = ac.limits.alpha_min_rad;
+  prob.alpha_hi_rad = ac.limits.alpha_max_rad;
+
+  std::optional<Eigen::Vector3d> warm;
+  if (options.initial_alpha_rad || options.initial_guess) {
+    const Input u0 = options.initial_guess.value_or(Input{});
+    Eigen::Vector3d w = trim_internal::unknowns_of(prob, options.initial_alpha_rad.value_or(0.0), u0);
+    if (!options.initial_alpha_rad || !options.initial_guess) {
+      // Complete a partial warm start from the physics estimate.
+      const double n = pull_up_load_factor(pitch_rate_rad_s, speed_m_s, gamma_rad);
+      const PhysicsEstimate est = trim_internal::physics_estimate(ac, speed_m_s, altitude_m, gamma_rad, n);
+      if (!options.initial_alpha_rad) w(0) = est.alpha_rad;
+      if (!options.initial_guess) w.tail<2>() << 0.0, est.thrust_scaled;
     }
-    if (!improved) break;
+    warm = w;
   }
-  return {z, norm, it, std::isfinite(norm) && norm <= opt.tolerance};
+  auto make_cold = [&] {
+    const double n = pull_up_load_factor(pitch_rate_rad_s, speed_m_s, gamma_rad);
+    const PhysicsEstimate est = trim_internal::physics_estimate(ac, speed_m_s, altitude_m, gamma_rad, n);
+    const double deg = kDegToRad;
+    const double t = est.thrust_scaled;
+    const double a = est.alpha_rad;
+    GuessList guesses;
+    for (const Eigen::Vector3d& g :
+         {Eigen::Vector3d(a, 0, t), Eigen::Vector3d(a, -3 * deg, t), Eigen::Vector3d(a + 2 * deg, 2 * deg, t),
+          Eigen::Vector3d(a - 2 * deg, -6 * deg, t), Eigen::Vector3d(2 * deg, 0, 0.06),
+          Eigen::Vector3d(6 * deg, -5 * deg, 0.1), Eigen::Vector3d(10 * deg, -10 * deg, 0.15),
+          Eigen::Vector3d(0, 5 * deg, 0.03)}) {
+      guesses.push(g);
+    }
+    return guesses;
+  };
+  const SolveOutcome o = trim_internal::solve_warm_then_cold(ac, aero, prob, warm ? &*warm : nullptr,
+                                                             make_cold, options);
+  return trim_internal::finish_result(ac, aero, prob, o, mode);
 }
 
 }  // namespace
 
+std::string_view to_string(TrimMode mode) {
+  switch (mode) {
+    case TrimMode::kPaper:
+      return "paper";
+    case TrimMode::kConventional:
+      return "conventional";
+    case TrimMode::kClimb:
+      return "climb";
+    case TrimMode::kPullUp:
+      return "pull-up";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(FixedEffector effector) {
+  return effector == FixedEffector::kElevator ? "elevator" : "stabilizer";
+}
+
+double pull_up_pitch_rate(double load_factor, double speed_m_s, double gamma_rad) {
+  return units::kStandardGravity * (load_factor - std::cos(gamma_rad)) / speed_m_s;
+}
+
+double pull_up_load_factor(double pitch_rate_rad_s, double speed_m_s, double gamma_rad) {
+  return std::cos(gamma_rad) + pitch_rate_rad_s * speed_m_s / units::kStandardGravity;
+}
+
 void TrimOptions::Validate() const {
-  if (max_iterations < 1) throw InputError(fmt::format("TrimOptions.max_iterations = {} must be >= 1", max_iterations));
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) throw InputError(fmt::format("TrimOptions.tolerance = {} must be positive", tolerance));
-  if (max_restarts < 0) throw InputError(fmt::format("TrimOptions.max_restarts = {} must be >= 0", max_restarts));
+  if (max_iterations < 1) {
+    throw InputError(fmt::format("TrimOptions.max_iterations = {} must be >= 1", max_iterations));
+  }
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    throw InputError(fmt::format("TrimOptions.tolerance = {} must be a positive finite number", tolerance));
+  }
+  if (max_restarts < 0) {
+    throw InputError(fmt::format("TrimOptions.max_restarts = {} must be >= 0", max_restarts));
+  }
   if (initial_guess) {
     require_finite("TrimOptions.initial_guess.elevator_rad", initial_guess->elevator_rad);
     require_finite("TrimOptions.initial_guess.stabilizer_rad", initial_guess->stabilizer_rad);
     require_finite("TrimOptions.initial_guess.thrust_n", initial_guess->thrust_n);
   }
+  if (initial_alpha_rad) require_finite("TrimOptions.initial_alpha_rad", *initial_alpha_rad);
 }
 
 std::string TrimLimitViolation::describe() const {
@@ -130,15 +158,12 @@ std::string TrimLimitViolation::describe() const {
 Eigen::Vector3d scaled_trim_residual(const Aircraft& ac, const AeroOptions& aero,
                                      const StateVectord& x, const InputVectord& u) {
   const StateVectord f = longitudinal_derivatives<double>(ac, aero, x, u);
-  const Eigen::Vector3d s = residual_scales(ac, x(StateIndex::kSpeed));
+  const Eigen::Vector3d s = trim_internal::residual_scales(ac, x(StateIndex::kSpeed));
   return {f(StateIndex::kSpeed) * s(0), f(StateIndex::kAlpha) * s(1), f(StateIndex::kPitchRate) * s(2)};
 }
 
-void validate_flight_point(const Aircraft& ac, double alpha_rad, double speed_m_s,
-                           double altitude_m) {
+void validate_speed_altitude(const Aircraft& ac, double speed_m_s, double altitude_m) {
   const AircraftLimits& l = ac.limits;
-  require_in_range("alpha", alpha_rad * kRadToDeg, l.alpha_min_rad * kRadToDeg,
-                   l.alpha_max_rad * kRadToDeg, "deg");
   require_in_range("altitude", altitude_m, l.altitude_min_m, l.altitude_max_m, "m");
   require_positive("speed", speed_m_s, "m/s");
   const double a = isa(altitude_m).speed_of_sound_m_s;
@@ -148,6 +173,13 @@ void validate_flight_point(const Aircraft& ac, double alpha_rad, double speed_m_
         "speed = {} m/s is Mach {:.3f} at {} m, outside the data range Mach [{}, {}] ({:.1f} to {:.1f} m/s there)",
         speed_m_s, mach, altitude_m, l.mach_min, l.mach_max, l.mach_min * a, l.mach_max * a));
   }
+}
+
+void validate_flight_point(const Aircraft& ac, double alpha_rad, double speed_m_s,
+                           double altitude_m) {
+  const AircraftLimits& l = ac.limits;
+  require_angle_in_range("alpha", alpha_rad, l.alpha_min_rad, l.alpha_max_rad);
+  validate_speed_altitude(ac, speed_m_s, altitude_m);
 }
 
 void check_trim_limits(const Aircraft& ac, TrimResult& r) {
@@ -176,76 +208,104 @@ TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double
                              double speed_m_s, double altitude_m, const TrimOptions& options) {
   options.Validate();
   validate_flight_point(ac, alpha_rad, speed_m_s, altitude_m);
-  const StateVectord x = level_state(alpha_rad, speed_m_s, altitude_m);
-  const double t_scale = thrust_scale(ac);
+  TrimProblem prob;
+  prob.speed_m_s = speed_m_s;
+  prob.altitude_m = altitude_m;
+  prob.alpha_rad = alpha_rad;
+  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
 
-  // Initial guesses: the warm start, then a spread over the control ranges.
-  std::vector<Eigen::Vector3d> guesses;
-  if (options.initial_guess) {
-    guesses.emplace_back(options.initial_guess->elevator_rad, options.initial_guess->stabilizer_rad,
-                         options.initial_guess->thrust_n / t_scale);
-  }
-  const double t0 = 0.06;  // thrust per engine / (weight per engine): L/D of about 16
-  const double deg = kDegToRad;
-  for (const Eigen::Vector3d& g :
-       {Eigen::Vector3d(0, 0, t0), Eigen::Vector3d(-5 * deg, 2 * deg, t0),
-        Eigen::Vector3d(5 * deg, -4 * deg, t0), Eigen::Vector3d(0, -8 * deg, 2 * t0),
-        Eigen::Vector3d(-15 * deg, 0, 0.5 * t0), Eigen::Vector3d(10 * deg, -10 * deg, 3 * t0),
-        Eigen::Vector3d(0, 0, 0.0)}) {
-    guesses.push_back(g);
-  }
-  const size_t max_starts = std::min(guesses.size(), static_cast<size_t>(options.max_restarts) + 1);
+  // Initial guesses: the warm start; then a thrust from the drag polar and a
+  // spread over the control ranges.
+  std::optional<Eigen::Vector3d> warm;
+  if (options.initial_guess) warm = trim_internal::unknowns_of(prob, alpha_rad, *options.initial_guess);
+  auto make_cold = [&] {
+    const PhysicsEstimate est = trim_internal::physics_estimate(ac, speed_m_s, altitude_m, 0.0, 1.0);
+    const double t0 = std::isfinite(est.thrust_scaled) ? est.thrust_scaled : 0.06;
+    const double deg = kDegToRad;
+    GuessList guesses;
+    for (const Eigen::Vector3d& g :
+         {Eigen::Vector3d(0, 0, t0), Eigen::Vector3d(-5 * deg, 2 * deg, t0),
+          Eigen::Vector3d(5 * deg, -4 * deg, t0), Eigen::Vector3d(0, -8 * deg, 2 * t0),
+          Eigen::Vector3d(-15 * deg, 0, 0.5 * t0), Eigen::Vector3d(10 * deg, -10 * deg, 3 * t0),
+          Eigen::Vector3d(0, 0, 0.06), Eigen::Vector3d(0, 0, 0.0)}) {
+      guesses.push(g);
+    }
+    return guesses;
+  };
+  const SolveOutcome o = trim_internal::solve_warm_then_cold(ac, aero, prob, warm ? &*warm : nullptr,
+                                                             make_cold, options);
+  return trim_internal::finish_result(ac, aero, prob, o, TrimMode::kPaper);
+}
 
-  TrimResult result;
-  NewtonOutcome best{guesses[0], INFINITY, 0, false};
-  for (size_t k = 0; k < max_starts; ++k) {
-    const NewtonOutcome o = newton(ac, aero, x, guesses[k], t_scale, options);
-    result.starts = static_cast<int>(k) + 1;
-    if (!(o.norm >= best.norm)) best = o;  // also replaces a NaN best
-    if (o.converged) break;
-  }
-  result.state = State::from_vector(x);
-  result.controls = {best.z(0), best.z(1), best.z(2) * t_scale};
-  result.residual_norm = best.norm;
-  result.iterations = best.iterations;
-  result.converged = best.converged;
-  check_trim_limits(ac, result);
-  if (!result.converged) {
-    result.message = std::isfinite(best.norm)
-                         ? fmt::format("did not converge: residual {:.3e} g after {} starts", best.norm, result.starts)
-                         : fmt::format("did not converge: residual not finite after {} starts", result.starts);
-  } else if (!result.acceptable) {
-    result.message = fmt::format("converged outside the limits ({} violated)", result.violations.size());
-  } else {
-    result.message = "converged inside all limits";
-  }
-  return result;
+TrimResult trim_conventional(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                             double altitude_m, double gamma_rad, FixedEffector fixed,
+                             double fixed_value_rad, const TrimOptions& options) {
+  options.Validate();
+  validate_speed_altitude(ac, speed_m_s, altitude_m);
+  require_angle_in_range("gamma", gamma_rad, -kMaxGammaRad, kMaxGammaRad);
+  require_effector_value(ac, fixed, fixed_value_rad);
+  return solve_alpha_free(ac, aero, speed_m_s, altitude_m, gamma_rad, 0.0, fixed, fixed_value_rad,
+                          gamma_rad == 0.0 ? TrimMode::kConventional : TrimMode::kClimb, options);
+}
+
+TrimResult trim_climb(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                      double altitude_m, double gamma_rad, FixedEffector fixed,
+                      double fixed_value_rad, const TrimOptions& options) {
+  TrimResult r = trim_conventional(ac, aero, speed_m_s, altitude_m, gamma_rad, fixed, fixed_value_rad, options);
+  r.mode = TrimMode::kClimb;
+  return r;
+}
+
+TrimResult trim_pull_up(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                        double altitude_m, double gamma_rad, double load_factor,
+                        FixedEffector fixed, double fixed_value_rad, const TrimOptions& options) {
+  options.Validate();
+  validate_speed_altitude(ac, speed_m_s, altitude_m);
+  require_angle_in_range("gamma", gamma_rad, -kMaxGammaRad, kMaxGammaRad);
+  require_in_range("load factor", load_factor, kMinLoadFactor, kMaxLoadFactor, "g");
+  require_effector_value(ac, fixed, fixed_value_rad);
+  const double q = pull_up_pitch_rate(load_factor, speed_m_s, gamma_rad);
+  TrimResult r = solve_alpha_free(ac, aero, speed_m_s, altitude_m, gamma_rad, q, fixed,
+                                  fixed_value_rad, TrimMode::kPullUp, options);
+  r.load_factor = load_factor;  // exact, not recomputed from q
+  return r;
 }
 
 std::string TrimResult::BriefReport() const {
-  return fmt::format("trim {}: alpha {:.3f} deg, V {:.2f} m/s, h {:.1f} m -> elevator {:.4f} deg, "
-                     "stabilizer {:.4f} deg, thrust {:.1f} N/engine (residual {:.2e}, {} iterations)",
-                     acceptable ? "acceptable" : (converged ? "unacceptable" : "FAILED"),
+  return fmt::format("{} trim {}: alpha {:.3f} deg, V {:.2f} m/s, h {:.1f} m, gamma {:.2f} deg, n {:.3f} "
+                     "-> elevator {:.4f} deg, stabilizer {:.4f} deg, thrust {:.1f} N/engine "
+                     "(residual {:.2e} g, {} iterations)",
+                     to_string(mode), acceptable ? "acceptable" : (converged ? "unacceptable" : "FAILED"),
                      state.alpha_rad * kRadToDeg, state.speed_m_s, state.altitude_m,
-                     controls.elevator_rad * kRadToDeg, controls.stabilizer_rad * kRadToDeg,
-                     controls.thrust_n, residual_norm, iterations);
+                     gamma_rad * kRadToDeg, load_factor, controls.elevator_rad * kRadToDeg,
+                     controls.stabilizer_rad * kRadToDeg, controls.thrust_n, residual_norm, iterations);
 }
 
 std::string TrimResult::FullReport() const {
   std::ostringstream os;
   os << "Trim report\n";
+  os << fmt::format("  mode            {}\n", to_string(mode));
+  if (fixed_effector) os << fmt::format("  fixed effector  {}\n", to_string(*fixed_effector));
   os << fmt::format("  status          {}\n", message);
   os << fmt::format("  converged       {}\n  acceptable      {}\n", converged, acceptable);
   os << fmt::format("  alpha           {:12.5f} deg\n", state.alpha_rad * kRadToDeg);
   os << fmt::format("  theta           {:12.5f} deg\n", state.theta_rad * kRadToDeg);
+  os << fmt::format("  gamma           {:12.5f} deg\n", gamma_rad * kRadToDeg);
+  os << fmt::format("  q               {:12.5f} deg/s\n", state.q_rad_s * kRadToDeg);
+  os << fmt::format("  load factor     {:12.5f} g\n", load_factor);
   os << fmt::format("  speed           {:12.4f} m/s\n", state.speed_m_s);
   os << fmt::format("  altitude        {:12.2f} m\n", state.altitude_m);
+  os << fmt::format("  climb rate      {:12.4f} m/s\n", climb_rate_m_s);
   os << fmt::format("  elevator        {:12.5f} deg\n", controls.elevator_rad * kRadToDeg);
   os << fmt::format("  stabilizer      {:12.5f} deg\n", controls.stabilizer_rad * kRadToDeg);
   os << fmt::format("  thrust/engine   {:12.1f} N  (available {:.1f} .. {:.1f} N)\n", controls.thrust_n,
                     thrust_idle_n, thrust_max_n);
-  os << fmt::format("  residual        {:12.3e} g\n", residual_norm);
+  os << fmt::format("  residual        {:12.3e} g  [V'/g {:.2e}, alpha' V/g {:.2e}, q' Iyy/(m g c) {:.2e}]\n",
+                    residual_norm, residual(0), residual(1), residual(2));
   os << fmt::format("  iterations      {:12d}\n  starts          {:12d}\n", iterations, starts);
+  if (clamped_lookups > 0) {
+    os << fmt::format("  clamped lookups {:12d}  (tables held at their ends: extrapolated)\n", clamped_lookups);
+  }
   for (const auto& v : violations) os << "  violation       " << v.describe() << "\n";
   return os.str();
 }
@@ -253,22 +313,29 @@ std::string TrimResult::FullReport() const {
 nlohmann::json TrimResult::to_json() const {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
+  j["mode"] = std::string(to_string(mode));
+  j["fixed_effector"] = fixed_effector ? nlohmann::json(std::string(to_string(*fixed_effector))) : nlohmann::json(nullptr);
   j["converged"] = converged;
   j["acceptable"] = acceptable;
   j["message"] = message;
   j["alpha_deg"] = num(state.alpha_rad * kRadToDeg);
   j["theta_deg"] = num(state.theta_rad * kRadToDeg);
+  j["gamma_deg"] = num(gamma_rad * kRadToDeg);
+  j["q_deg_s"] = num(state.q_rad_s * kRadToDeg);
+  j["load_factor"] = num(load_factor);
   j["speed_m_s"] = num(state.speed_m_s);
   j["altitude_m"] = num(state.altitude_m);
-  j["q_deg_s"] = num(state.q_rad_s * kRadToDeg);
+  j["climb_rate_m_s"] = num(climb_rate_m_s);
   j["elevator_deg"] = num(controls.elevator_rad * kRadToDeg);
   j["stabilizer_deg"] = num(controls.stabilizer_rad * kRadToDeg);
   j["thrust_n"] = num(controls.thrust_n);
   j["thrust_idle_n"] = num(thrust_idle_n);
   j["thrust_max_n"] = num(thrust_max_n);
   j["residual_norm"] = num(residual_norm);
+  j["residual"] = nlohmann::json::array({num(residual(0)), num(residual(1)), num(residual(2))});
   j["iterations"] = iterations;
   j["starts"] = starts;
+  j["clamped_lookups"] = clamped_lookups;
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : violations) v.push_back(x.describe());
   j["violations"] = v;

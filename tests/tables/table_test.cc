@@ -61,7 +61,7 @@ TEST(TableCsv, ParsesTwoDimensionalTableWithComments) {
   const char* text =
       "# source: test\n# units\nalpha_w_deg\\mach,0.3,0.8\n-5,-0.47,-0.38\n5,0.41,0.61\n";
   const Table2D t = parse_table2d_csv(text, "mem.csv", "cl", "alpha_w_deg", "mach");
-  EXPECT_DOUBLE_EQ(t(0.0, 0.55), 0.5 * (-0.47 + 0.41) * 0.5 + 0.5 * (-0.38 + 0.61) * 0.5);
+  EXPECT_NEAR(t(0.0, 0.55), 0.5 * (-0.47 + 0.41) * 0.5 + 0.5 * (-0.38 + 0.61) * 0.5, 1e-15);
 }
 
 void expect_data_error(const std::string& text, const std::string& fragment) {

@@ -203,10 +203,14 @@ struct GridDecompositionOptions {
   /// Relative band width Gamma, as in DecompositionPointOptions. >= 0.
   double gamma = 0.1;
   /// Weight lambda of the smoothness term. >= 0. 0 = independent per-point optima.
-  /// For lambda below a problem-dependent threshold the LP (an exact penalty)
-  /// returns the smoothest f among those with minimal sum of eps; larger lambda
-  /// trades eps for smoothness. Dimensionless (eps and |f_i(p) - f_i(q)| are
-  /// both in the units of f_i).
+  /// Dimensionless (eps and |f_i(p) - f_i(q)| are both in the units of f_i).
+  /// Below a problem-dependent threshold the penalty is exact: the LP returns
+  /// the smoothest f among those with the minimal sum of eps; above it, lambda
+  /// trades eps for smoothness (sum eps is non-decreasing and the total
+  /// variation non-increasing in lambda). The threshold depends strongly on
+  /// the units of eta: for the lift-like test row in (rad, m/s, m) it is about
+  /// 1e-6, and lambda = 1e-3 gives a 400x smaller total variation for a 50%
+  /// larger sum of eps. Compare with a lambda = 0 run to choose it.
   double lambda = 1e-3;
   /// As in DecompositionPointOptions. >= 0.
   double degenerate_tol = 1e-12;
@@ -272,8 +276,12 @@ struct GridDecompositionSummary {
 /// `d >= +-(f_i(p) - f_i(q))`, with half the rows). With `lambda = 0` the edge
 /// variables are left out and the LP splits into the per-point LPs. Degenerate
 /// points and near-zero components are held at f_eq as in decompose_point().
-/// The LP is sparse (about 7P + 3E rows for n = 3 and E pairs) and is solved by
-/// CLP's dual simplex.
+/// The LP is sparse (P(2n + 1) + En rows and P(n + 1) + 2En columns for E
+/// pairs) and is solved by CLP's dual simplex (implementation notes in the .cc).
+/// Cost (one core, bench/bench_lp.cc): with lambda > 0 the LP is coupled and
+/// its basis fills in like a 3-D grid: about 1 s of CPU for 1000 points and
+/// 4 s for 2160, growing faster than linearly; lambda = 0 takes about 60 ms
+/// per 1000 points (decompose_point() alone: about 55 us per point).
 ///
 /// @throws InputError for inconsistent shapes, non-finite data, neighbour indices
 ///   out of range or invalid options.

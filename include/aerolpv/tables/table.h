@@ -58,8 +58,10 @@ namespace detail {
 /// Interpolation weight t in [0, 1] within segment s (0 or 1 when clamped).
 template <class T>
 T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
-  if (axis.breakpoints.size() < 2 || s.below) return make_constant<T>(0.0);
-  if (s.above) return make_constant<T>(1.0);
+  // Held ends: a zero derivative of the argument's shape (0 * x keeps the
+  // derivative vector's size for dynamically sized AD scalars).
+  if (axis.breakpoints.size() < 2 || s.below) return x * 0.0;
+  if (s.above) return x * 0.0 + 1.0;
   const double x0 = axis.breakpoints[static_cast<size_t>(s.index)];
   const double x1 = axis.breakpoints[static_cast<size_t>(s.index) + 1];
   return (x - x0) / (x1 - x0);

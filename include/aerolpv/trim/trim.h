@@ -6,33 +6,71 @@
 /// lands outside the limits is a `TrimResult` with diagnostics (converged,
 /// residual, iterations, each limit violated and by how much), never an
 /// exception. Only invalid arguments (NaN, negative speed, altitude outside
-/// the atmosphere) throw `InputError`.
+/// the atmosphere, Mach outside the data) throw `InputError`.
 ///
-/// The paper's mode (Marcos & Balas, Section 6): straight and level flight at
-/// a given `(alpha, V, h)`: `q = 0`, `theta = alpha`, and `(delta_e, sigma,
-/// T_n)` zero `(alpha', q', V')`. Solved by Newton's method on the exact AD
-/// Jacobian with a backtracking line search, restarted from several initial
-/// guesses before it reports failure.
+/// Every mode solves the same three equations, written as the scaled residual
+///
+///     r = [ V' / g,  alpha' V / g,  q' Iyy / (m g cbar) ]      (all in g)
+///
+/// for three unknowns, with the rest of the state fixed by the mode:
+///
+/// | mode           | given                     | unknowns                    | q                      | theta         |
+/// |----------------|---------------------------|-----------------------------|------------------------|---------------|
+/// | paper          | alpha, V, h               | elevator, stabilizer, T     | 0                      | alpha         |
+/// | conventional   | V, h, gamma, one effector | alpha, other effector, T    | 0                      | alpha + gamma |
+/// | climb/descent  | as conventional, gamma!=0 | alpha, other effector, T    | 0                      | alpha + gamma |
+/// | pull-up        | V, h, gamma, n (or q)     | alpha, other effector, T    | g (n - cos gamma) / V  | alpha + gamma |
+///
+/// Solved by Newton's method on the exact AD Jacobian (AutoDiffN<3>) with a
+/// backtracking line search and a Levenberg-Marquardt fallback step, from a
+/// warm start (TrimOptions::initial_guess / initial_alpha_rad) or a physics
+/// estimate, restarted from several initial guesses before it reports failure.
+/// See docs/trim.md for the derivation, the scaling and measured numbers.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/core/error.h"  // InputError, thrown for invalid arguments
 #include "aerolpv/model/state.h"
 
 namespace aerolpv {
 
+/// The trim modes (see the table in the file comment).
+enum class TrimMode {
+  kPaper,         ///< level flight at given (alpha, V, h); solve (elevator, stabilizer, thrust)
+  kConventional,  ///< given (V, h, gamma) and one fixed pitch effector; solve (alpha, other effector, thrust)
+  kClimb,         ///< kConventional with gamma != 0 (climb > 0, descent < 0)
+  kPullUp,        ///< steady pitch rate q = g (n - cos gamma) / V at the bottom (n > cos gamma) or top of a manoeuvre
+};
+
+/// The pitch effector held fixed in the alpha-free modes.
+enum class FixedEffector {
+  kElevator,    ///< elevator fixed (e.g. at 0: the stabilizer trims, as the B747 does)
+  kStabilizer,  ///< stabilizer fixed; the elevator trims
+};
+
+/// `paper`, `conventional`, `climb`, `pull-up`.
+std::string_view to_string(TrimMode mode);
+/// `elevator`, `stabilizer`.
+std::string_view to_string(FixedEffector effector);
+
 /// Options of the trim solver. Defaults work for the B747 envelope.
 struct TrimOptions {
-  int max_iterations = 60;          ///< Newton iterations per start
-  double tolerance = 1e-11;         ///< on the scaled residual norm (g units)
-  int max_restarts = 6;             ///< extra initial guesses tried after a failed start
-  std::optional<Input> initial_guess;  ///< warm start (e.g. a converged neighbour)
+  int max_iterations = 60;          ///< Newton iterations per start, >= 1
+  double tolerance = 1e-11;         ///< on the scaled residual norm (g units), > 0
+  int max_restarts = 6;             ///< extra initial guesses tried after a failed start, >= 0
+  /// Warm start of the controls (e.g. a converged neighbour). In the
+  /// alpha-free modes only the free effector and the thrust are used.
+  std::optional<Input> initial_guess;
+  /// Warm start of alpha (rad) in the alpha-free modes; ignored in paper mode.
+  std::optional<double> initial_alpha_rad;
   void Validate() const;            ///< @throws InputError naming the bad field
 };
 
@@ -48,44 +86,106 @@ struct TrimLimitViolation {
 
 /// The outcome of a trim.
 struct TrimResult {
+  TrimMode mode = TrimMode::kPaper;  ///< the mode that was solved
   bool converged = false;   ///< residual below tolerance
   bool acceptable = false;  ///< converged and inside every limit
   State state;              ///< the trimmed state (alpha, q, V, theta, h)
   Input controls;           ///< the trim controls (thrust per engine)
-  double residual_norm = 0.0;  ///< scaled residual at the solution (g units), see docs/trim.md
-  int iterations = 0;          ///< Newton iterations of the successful (or last) start
+  /// Flight-path angle gamma = theta - alpha, rad (0 in paper mode).
+  double gamma_rad = 0.0;
+  /// Rate of climb h' = V sin(gamma), m/s (> 0 climbing).
+  double climb_rate_m_s = 0.0;
+  /// Normal load factor n = cos(gamma) + q V / g, in g: the force normal to
+  /// the flight path (lift plus the thrust component) over the weight.
+  double load_factor = 1.0;
+  /// The effector that was held fixed (alpha-free modes only).
+  std::optional<FixedEffector> fixed_effector;
+  /// Scaled residual [V'/g, alpha' V/g, q' Iyy/(m g cbar)] at the solution, g.
+  Eigen::Vector3d residual = Eigen::Vector3d::Zero();
+  double residual_norm = 0.0;  ///< norm of `residual` (g units), see docs/trim.md
+  int iterations = 0;          ///< Newton iterations of the successful (or best) start
   int starts = 0;              ///< initial guesses tried
   std::vector<TrimLimitViolation> violations;
-  double thrust_idle_n = 0.0;  ///< thrust range available at this Mach and altitude
+  double thrust_idle_n = 0.0;  ///< thrust range available per engine at this Mach and altitude
   double thrust_max_n = 0.0;
+  /// Table lookups outside the data range at the solution (values held at the
+  /// end of the table); > 0 means the trim extrapolates.
+  long clamped_lookups = 0;
   std::string message;         ///< what happened, one line
 
   std::string BriefReport() const;
   std::string FullReport() const;
-  /// JSON object with `converged`, `acceptable`, `alpha_deg`, `speed_m_s`,
-  /// `altitude_m`, `elevator_deg`, `stabilizer_deg`, `thrust_n`,
-  /// `residual_norm`, `iterations`, `violations` (strings), ... (no NaN).
+  /// JSON object with `mode`, `converged`, `acceptable`, `alpha_deg`,
+  /// `theta_deg`, `q_deg_s`, `speed_m_s`, `altitude_m`, `gamma_deg`,
+  /// `climb_rate_m_s`, `load_factor`, `elevator_deg`, `stabilizer_deg`,
+  /// `thrust_n`, `residual_norm`, `iterations`, `violations` (strings), ...
+  /// Non-finite numbers are written as null.
   nlohmann::json to_json() const;
 };
 
 /// The scaled trim residual of the nonlinear model at (x, u): the three
 /// accelerations `[V'/g, alpha' V/g, q' Iyy/(m g cbar)]` (in g), which are zero
-/// exactly when the state is an equilibrium with q = 0 and theta = alpha.
+/// exactly when the state is a (possibly pitching) steady equilibrium.
 Eigen::Vector3d scaled_trim_residual(const Aircraft& ac, const AeroOptions& aero,
                                      const StateVectord& x, const InputVectord& u);
 
-/// The paper's trim: level flight at `(alpha, V, h)`, solving `(delta_e, sigma, T_n)`.
+/// The paper's trim: level flight at `(alpha, V, h)`, solving `(delta_e, sigma, T_n)`
+/// with q = 0 and theta = alpha.
+/// @param alpha_rad angle of attack, rad, inside the aero data range
+/// @param speed_m_s true airspeed, m/s, > 0, Mach inside the data range
+/// @param altitude_m altitude, m, inside the data range
 /// @throws InputError if an argument is not finite or is outside the model's range.
 TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
                              double speed_m_s, double altitude_m, const TrimOptions& options = {});
 
-/// Checks the controls and alpha of a converged trim against the aircraft
-/// limits and the thrust available; fills `violations`, `thrust_*`, `acceptable`.
+/// Conventional trim: straight flight at `(V, h)` and flight-path angle
+/// `gamma` with one pitch effector fixed, solving alpha, the other effector
+/// and the thrust (q = 0, theta = alpha + gamma).
+/// The result has mode kConventional for gamma = 0 and kClimb otherwise.
+/// @param speed_m_s true airspeed, m/s, > 0, Mach inside the data range
+/// @param altitude_m altitude, m, inside the data range
+/// @param gamma_rad flight-path angle, rad, in [-30, 30] deg (0: level)
+/// @param fixed the effector held at `fixed_value_rad` (rad, inside its limits)
+/// @throws InputError for non-finite or out-of-range arguments.
+TrimResult trim_conventional(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                             double altitude_m, double gamma_rad, FixedEffector fixed,
+                             double fixed_value_rad, const TrimOptions& options = {});
+
+/// Climb (gamma > 0) or descent (gamma < 0) at constant speed: the same
+/// equations as trim_conventional; the result reports h' = V sin(gamma) in
+/// `climb_rate_m_s` and has mode kClimb.
+TrimResult trim_climb(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                      double altitude_m, double gamma_rad, FixedEffector fixed,
+                      double fixed_value_rad, const TrimOptions& options = {});
+
+/// Pull-up (n > cos gamma) or push-over (n < cos gamma) at load factor `n`:
+/// the instantaneous equilibrium at the bottom or top of the manoeuvre, with
+/// the steady pitch rate `q = g (n - cos gamma) / V`, theta = alpha + gamma,
+/// and V' = 0, alpha' = 0 (so gamma' = q), q' = 0. Here n is the force normal
+/// to the flight path over the weight, n = (L + N T sin(alpha + eps)) / (m g).
+/// @param load_factor n, in g, in [-1, 4]
+/// @throws InputError for non-finite or out-of-range arguments.
+TrimResult trim_pull_up(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,
+                        double altitude_m, double gamma_rad, double load_factor,
+                        FixedEffector fixed, double fixed_value_rad,
+                        const TrimOptions& options = {});
+
+/// Pitch rate of a pull-up at load factor `n`: q = g (n - cos gamma) / V, rad/s.
+double pull_up_pitch_rate(double load_factor, double speed_m_s, double gamma_rad);
+/// Load factor of a pull-up at pitch rate `q`: n = cos gamma + q V / g.
+double pull_up_load_factor(double pitch_rate_rad_s, double speed_m_s, double gamma_rad);
+
+/// Checks the controls and alpha of a trim against the aircraft limits and
+/// the thrust available; fills `violations`, `thrust_*`, `acceptable`.
 void check_trim_limits(const Aircraft& ac, TrimResult& result);
 
 /// Throws InputError unless `(alpha, V, h)` lie in the model's range (the
-/// atmosphere and the aero data) and are finite.
+/// atmosphere and the aero data: alpha, altitude, Mach) and are finite.
 void validate_flight_point(const Aircraft& ac, double alpha_rad, double speed_m_s,
                            double altitude_m);
+
+/// Throws InputError unless `(V, h)` are finite, V > 0, h and the Mach
+/// number V / a(h) inside the data range.
+void validate_speed_altitude(const Aircraft& ac, double speed_m_s, double altitude_m);
 
 }  // namespace aerolpv

@@ -1,0 +1,219 @@
+// Validation against NASA CR-2144 Table IX-3 (FC3-FC10, clean): the
+// conventional trim (level flight, elevator 0, stabilizer free) at each
+// published flight condition and weight, with the reduced and the complete
+// aerodynamic models. The numbers are documented in docs/validation.md; this
+// test recomputes them and checks them against the document (0.01 deg), so
+// the document cannot rot. Run it with --gtest_filter=TrimValidation* to
+// print the table rows in the document's format.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/trim/trim.h"
+#include "test_utilities/b747.h"
+
+namespace aerolpv {
+namespace {
+
+using namespace units;
+
+const std::filesystem::path kRepo = std::filesystem::path(AEROLPV_TEST_DATA_DIR).parent_path();
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string item;
+  while (std::getline(ss, item, sep)) out.push_back(item);
+  return out;
+}
+
+std::string strip(std::string s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '`')) s.erase(s.begin());
+  while (!s.empty() && (s.back() == ' ' || s.back() == '`')) s.pop_back();
+  return s;
+}
+
+struct FlightCondition {
+  int fc;
+  double h_ft, mach, alpha_deg, weight_lb, cg_mac, iy_slug_ft2;
+};
+
+std::vector<FlightCondition> clean_conditions() {
+  std::ifstream in(kRepo / "data/b747/cr2144/table_IX3_flight_conditions.csv");
+  EXPECT_TRUE(in.good());
+  std::string line;
+  std::map<std::string, size_t> col;
+  std::vector<FlightCondition> out;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> f = split(line, ',');
+    if (col.empty()) {
+      for (size_t i = 0; i < f.size(); ++i) col[f[i]] = i;
+      continue;
+    }
+    if (f[col.at("config")] != "clean") continue;
+    out.push_back({std::stoi(f[col.at("FC")]), std::stod(f[col.at("h_ft")]), std::stod(f[col.at("mach")]),
+                   std::stod(f[col.at("alpha_deg")]), std::stod(f[col.at("W_lb")]), std::stod(f[col.at("cg_mac")]),
+                   std::stod(f[col.at("Iy")])});
+  }
+  return out;
+}
+
+struct Computed {
+  TrimResult reduced, complete;
+  double speed_m_s;
+};
+
+/// The conventional trim of FC `c` with the reduced and complete models;
+/// `corrected` adds both CR-2144 fits (cruise drag dCD(CL*, M), Cm(M)).
+Computed compute(const FlightCondition& c, bool corrected = false) {
+  Aircraft ac = *test::b747();
+  ac.params.mass_kg = c.weight_lb * kLbToKg;
+  ac.params.iyy_kg_m2 = c.iy_slug_ft2 * kSlugFt2ToKgM2;
+  ac.params.xcg_mac = c.cg_mac;
+  const double h = c.h_ft * kFtToM;
+  const double v = c.mach * isa(h).speed_of_sound_m_s;
+  AeroOptions reduced, complete;
+  complete.model = AeroModelKind::kComplete;
+  for (AeroOptions* o : {&reduced, &complete}) {
+    o->cruise_drag_correction = corrected;
+    o->cm_mach_correction = corrected;
+  }
+  return {trim_conventional(ac, reduced, v, h, 0.0, FixedEffector::kElevator, 0.0),
+          trim_conventional(ac, complete, v, h, 0.0, FixedEffector::kElevator, 0.0), v};
+}
+
+/// Rows of a machine-checked table of docs/validation.md (between
+/// `<!-- NAME:begin -->` and `<!-- NAME:end -->`), by FC.
+std::map<int, std::vector<std::string>> documented_rows(const std::string& name = "cr2144-trim-table") {
+  std::ifstream in(kRepo / "docs/validation.md");
+  EXPECT_TRUE(in.good()) << "docs/validation.md is missing";
+  std::string line;
+  bool inside = false;
+  std::map<int, std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.find("<!-- " + name + ":begin -->") != std::string::npos) inside = true;
+    if (line.find("<!-- " + name + ":end -->") != std::string::npos) inside = false;
+    if (!inside || line.size() < 2 || line[0] != '|') continue;
+    std::vector<std::string> cells = split(line.substr(1), '|');
+    for (std::string& s : cells) s = strip(s);
+    if (cells.empty() || cells[0].empty() || !std::isdigit(static_cast<unsigned char>(cells[0][0]))) continue;
+    rows[std::stoi(cells[0])] = cells;
+  }
+  return rows;
+}
+
+std::string violation_text(const TrimResult& r) {
+  if (!r.converged) return "not converged";
+  if (r.acceptable) return "acceptable";
+  std::string s;
+  for (const TrimLimitViolation& v : r.violations) s += (s.empty() ? "" : "; ") + v.describe();
+  return s;
+}
+
+TEST(TrimValidation, Cr2144TableIX3MatchesTheDocumentedTable) {
+  const std::vector<FlightCondition> fcs = clean_conditions();
+  ASSERT_EQ(fcs.size(), 8u);
+  const auto rows = documented_rows();
+  // Column order of the documented table.
+  enum Col { kFc, kAlt, kMach, kSpeed, kPublished, kReduced, kReducedDiff, kComplete, kCompleteDiff, kStab, kThrust, kStatus };
+  std::cout << "| FC | h (ft) | Mach | V (m/s) | published alpha (deg) | reduced alpha (deg) | diff (deg) | "
+               "complete alpha (deg) | diff (deg) | stabilizer red./compl. (deg) | thrust red./max (kN/engine) | "
+               "reduced model trim |\n";
+  for (const FlightCondition& c : fcs) {
+    const Computed r = compute(c);
+    ASSERT_TRUE(r.reduced.converged) << r.reduced.FullReport();
+    ASSERT_TRUE(r.complete.converged) << r.complete.FullReport();
+    const double a_red = r.reduced.state.alpha_rad * kRadToDeg;
+    const double a_cpl = r.complete.state.alpha_rad * kRadToDeg;
+    std::cout << fmt::format("| {} | {:.0f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:+.3f} | {:.3f} | {:+.3f} | "
+                             "{:.2f} / {:.2f} | {:.1f} / {:.1f} | {} |\n",
+                             c.fc, c.h_ft, c.mach, r.speed_m_s, c.alpha_deg, a_red, a_red - c.alpha_deg, a_cpl,
+                             a_cpl - c.alpha_deg, r.reduced.controls.stabilizer_rad * kRadToDeg,
+                             r.complete.controls.stabilizer_rad * kRadToDeg, r.reduced.controls.thrust_n / 1000.0,
+                             r.reduced.thrust_max_n / 1000.0, violation_text(r.reduced));
+    const auto it = rows.find(c.fc);
+    if (it == rows.end() || it->second.size() <= static_cast<size_t>(kStatus)) {
+      ADD_FAILURE() << "FC" << c.fc << " is not (complete) in the table of docs/validation.md";
+      continue;
+    }
+    const std::vector<std::string>& row = it->second;
+    EXPECT_NEAR(std::stod(row[kPublished]), c.alpha_deg, 1e-9) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kReduced]), a_red, 0.01) << "FC" << c.fc << " reduced alpha";
+    EXPECT_NEAR(std::stod(row[kComplete]), a_cpl, 0.01) << "FC" << c.fc << " complete alpha";
+    EXPECT_NEAR(std::stod(row[kReducedDiff]), a_red - c.alpha_deg, 0.01) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kCompleteDiff]), a_cpl - c.alpha_deg, 0.01) << "FC" << c.fc;
+    EXPECT_EQ(row[kStatus].rfind("acceptable", 0) == 0, r.reduced.acceptable) << "FC" << c.fc << ": " << row[kStatus];
+  }
+}
+
+TEST(TrimValidation, Cr2144WithCorrectionsMatchesTheDocumentedTable) {
+  const std::vector<FlightCondition> fcs = clean_conditions();
+  const auto rows = documented_rows("cr2144-trim-corrected-table");
+  enum Col { kFc, kPublished, kReduced, kReducedDiff, kComplete, kCompleteDiff, kThrustReduced, kThrustComplete, kThrustMax };
+  std::cout << "| FC | published alpha (deg) | reduced alpha (deg) | diff (deg) | complete alpha (deg) | diff (deg) | "
+               "thrust reduced (kN) | thrust complete (kN) | max thrust (kN) |\n";
+  for (const FlightCondition& c : fcs) {
+    const Computed r = compute(c, true);
+    ASSERT_TRUE(r.reduced.converged && r.complete.converged);
+    const double a_red = r.reduced.state.alpha_rad * kRadToDeg;
+    const double a_cpl = r.complete.state.alpha_rad * kRadToDeg;
+    std::cout << fmt::format("| {} | {:.2f} | {:.3f} | {:+.3f} | {:.3f} | {:+.3f} | {:.1f} | {:.1f} | {:.1f} |\n", c.fc,
+                             c.alpha_deg, a_red, a_red - c.alpha_deg, a_cpl, a_cpl - c.alpha_deg,
+                             r.reduced.controls.thrust_n / 1000.0, r.complete.controls.thrust_n / 1000.0,
+                             r.reduced.thrust_max_n / 1000.0);
+    const auto it = rows.find(c.fc);
+    if (it == rows.end() || it->second.size() <= static_cast<size_t>(kThrustMax)) {
+      ADD_FAILURE() << "FC" << c.fc << " is not (complete) in the corrected table of docs/validation.md";
+      continue;
+    }
+    const std::vector<std::string>& row = it->second;
+    EXPECT_NEAR(std::stod(row[kPublished]), c.alpha_deg, 1e-9) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kReduced]), a_red, 0.01) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kComplete]), a_cpl, 0.01) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kReducedDiff]), a_red - c.alpha_deg, 0.01) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kCompleteDiff]), a_cpl - c.alpha_deg, 0.01) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kThrustReduced]), r.reduced.controls.thrust_n / 1000.0, 0.1) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kThrustComplete]), r.complete.controls.thrust_n / 1000.0, 0.1) << "FC" << c.fc;
+    EXPECT_NEAR(std::stod(row[kThrustMax]), r.reduced.thrust_max_n / 1000.0, 0.1) << "FC" << c.fc;
+  }
+}
+
+TEST(TrimValidation, WeightAtWhichThePaperPointIsStabilizerTrimmed) {
+  // Conventional trim (elevator 0, stabilizer free) at the paper's 203 m/s and
+  // 7000 m for a sweep of weights: the weight at which alpha = 2.29 deg is the
+  // one FTLAB747 would have needed (docs/model.md, "Default weight").
+  const auto rows = documented_rows("paper-point-weight-table");
+  std::cout << "| weight (lb) | alpha (deg) | stabilizer (deg) | thrust (kN/engine) |\n";
+  for (const double w_lb : {636636.0, 650000.0, 660000.0, 670000.0, 673000.0, 675000.0, 676000.0, 680000.0, 700000.0}) {
+    Aircraft ac = *test::b747();
+    ac.params.mass_kg = w_lb * kLbToKg;
+    const TrimResult r = trim_conventional(ac, AeroOptions{}, 203.0, 7000.0, 0.0, FixedEffector::kElevator, 0.0);
+    ASSERT_TRUE(r.converged);
+    const double a = r.state.alpha_rad * kRadToDeg;
+    std::cout << fmt::format("| {:.0f} | {:.3f} | {:.3f} | {:.2f} |\n", w_lb, a, r.controls.stabilizer_rad * kRadToDeg,
+                             r.controls.thrust_n / 1000.0);
+    const int key = static_cast<int>(w_lb);
+    const auto it = rows.find(key);
+    if (it == rows.end() || it->second.size() < 4) {
+      ADD_FAILURE() << "weight " << key << " lb is not in the weight table of docs/validation.md";
+      continue;
+    }
+    EXPECT_NEAR(std::stod(it->second[1]), a, 0.01) << w_lb;
+    EXPECT_NEAR(std::stod(it->second[2]), r.controls.stabilizer_rad * kRadToDeg, 0.01) << w_lb;
+    EXPECT_NEAR(std::stod(it->second[3]), r.controls.thrust_n / 1000.0, 0.01) << w_lb;
+  }
+}
+
+}  // namespace
+}  // namespace aerolpv

@@ -20,3 +20,18 @@ target_compile_definitions(aerolpv_tests PRIVATE
   AEROLPV_CLI_PATH="$<TARGET_FILE:aerolpv_cli>")
 add_dependencies(aerolpv_tests aerolpv_cli)
 gtest_discover_tests(aerolpv_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Python tests (tests/python, pytest) against the in-tree build of the
+# package (build/python), never an installed copy; Octave checks skip when
+# octave is absent.
+if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_test(NAME python_tests
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_tests PROPERTIES
+    TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AEROLPV_DATA_DIR=${CMAKE_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The reproduction report opens in headless Chromium with all figures loaded (scripts/check_report_html.py; 77 = no chromium).
+add_test(NAME reproduce_report_html COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_report_html.py --aerolpv $<TARGET_FILE:aerolpv_cli>)
+set_tests_properties(reproduce_report_html PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)

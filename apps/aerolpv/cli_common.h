@@ -57,5 +57,9 @@ void print_json_line(const std::string& dumped);
 
 Command register_trim(CLI::App& app);
 Command register_simulate(CLI::App& app);
+Command register_trim_map(CLI::App& app);
+Command register_linearize(CLI::App& app);
+Command register_compare(CLI::App& app);
+Command register_reproduce(CLI::App& app);
 
 }  // namespace aerolpv::cli

@@ -17,6 +17,7 @@
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/io/simulation_csv.h"
 #include "aerolpv/model/nonlinear_model.h"
+#include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/signals.h"
 #include "aerolpv/sim/simulator.h"
 #include "aerolpv/trim/trim.h"
@@ -46,6 +47,11 @@ Command register_simulate(CLI::App& app) {
     std::string integrator = "dopri5";
     SimulationOptions sim;
     bool json = false;
+    std::string model = "nonlinear";
+    double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
+    double gamma = 0.1, lambda = 1e-3;
+    std::string decomposition = "per-point";
+    std::string on_trim_failure = "continue";
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -65,8 +71,25 @@ Command register_simulate(CLI::App& app) {
   sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
   sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
   sub->add_flag("--json", args->json, "Print a one-line JSON summary");
+  std::string names;
+  for (std::string_view n : kModelNames) names += (names.empty() ? "" : "|") + std::string(n);
+  sub->add_option("--model", args->model, "Model to simulate: " + names)->capture_default_str();
+  auto* ta = sub->add_option("--trim-alpha", args->trim_alpha_deg,
+                             "Function Substitution / eq. (31) trim point alpha, deg (default: --alpha)");
+  auto* tv = sub->add_option("--trim-speed", args->trim_speed_m_s, "... trim point speed, m/s (default: --speed)");
+  auto* th = sub->add_option("--trim-altitude", args->trim_altitude_m, "... trim point altitude, m (default: --altitude)");
+  sub->add_option("--gamma", args->gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
+  sub->add_option("--decomposition", args->decomposition, "Function Substitution LP: per-point or global")
+      ->capture_default_str();
+  sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
+  sub->add_option("--on-trim-failure", args->on_trim_failure,
+                  "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
+      ->check(CLI::IsMember({"stop", "continue"}))->capture_default_str();
 
-  auto run = [args]() {
+  auto run = [args, ta, tv, th]() {
+    if (ta->count() == 0) args->trim_alpha_deg = args->point.alpha_deg;
+    if (tv->count() == 0) args->trim_speed_m_s = args->point.speed_m_s;
+    if (th->count() == 0) args->trim_altitude_m = args->point.altitude_m;
     args->sim.integrator = parse_integrator_kind(args->integrator);
     args->sim.Validate();
     check_writable(args->out);
@@ -86,7 +109,16 @@ Command register_simulate(CLI::App& app) {
     }
     const std::filesystem::path base = std::filesystem::current_path();
     const InputSignals signals = parse_input_specs(args->inputs, base);
-    const NonlinearModel model(ac, aero);
+    ModelFactoryOptions mf;
+    mf.trim_alpha_rad = args->trim_alpha_deg * units::kDegToRad;
+    mf.trim_speed_m_s = args->trim_speed_m_s;
+    mf.trim_altitude_m = args->trim_altitude_m;
+    mf.gamma = args->gamma;
+    mf.lambda = args->lambda;
+    mf.decomposition_method = parse_decomposition_method(args->decomposition);
+    mf.trim_failure_policy = parse_trim_failure_policy(args->on_trim_failure);
+    const std::unique_ptr<DynamicModel> model_ptr = make_model(args->model, ac, aero, mf);
+    const DynamicModel& model = *model_ptr;
     const SimulationResult result = simulate(model, trim.state.to_vector(), trim.controls.to_vector(),
                                              signals, args->sim, &interrupt_flag());
     if (result.summary.status == SimulationStatus::kInterrupted) {
@@ -114,6 +146,7 @@ Command register_simulate(CLI::App& app) {
                                      ? nlohmann::json(nullptr)
                                      : nlohmann::json(result.summary.first_clamped_table);
       j["trim_failures"] = result.summary.trim_failures;
+      j["first_trim_failure_time_s"] = result.summary.to_json()["first_trim_failure_time_s"];
       j["trim"] = trim.to_json();
       j["samples"] = result.summary.output_samples;
       j["wall_time_s"] = result.summary.wall_time_s;

@@ -18,7 +18,10 @@ int main(int argc, char** argv) {
       "(Marcos & Balas 2001). SI units, angles in degrees at this interface."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "aerolpv 0.1.0");
-  std::vector<cli::Command> commands = {cli::register_trim(app), cli::register_simulate(app)};
+  std::vector<cli::Command> commands = {cli::register_trim(app), cli::register_trim_map(app),
+                                        cli::register_linearize(app), cli::register_simulate(app)};
+  commands.push_back(cli::register_compare(app));
+  commands.push_back(cli::register_reproduce(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,141 @@
+/// @file
+/// aerolpv compare: simulate several models from the same trim on the same
+/// time grid and print the paper's error index J_1..J_5 and their sum of each
+/// against the first model (the reference, normally `nonlinear`), with each
+/// run's status (a model that stopped early: its coverage and message).
+///
+/// Path: parse options -> load aircraft -> analysis/model_comparison
+/// (trim, make_model per name, simulate in parallel, error_index) -> table or
+/// one-line JSON; with --out-dir also one CSV per run (atomically).
+
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/analysis/model_comparison.h"
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/io/atomic_file.h"
+#include "aerolpv/io/simulation_csv.h"
+#include "aerolpv/sim/signals.h"
+#include "cli_common.h"
+
+namespace aerolpv::cli {
+
+Command register_compare(CLI::App& app) {
+  struct Args {
+    AircraftOptions aircraft;
+    FlightPointOptions point;
+    std::vector<std::string> models = {"nonlinear", "jacobian", "state", "function"};
+    std::vector<std::string> inputs;
+    std::string integrator = "dopri5";
+    SimulationOptions sim;
+    double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
+    double gamma = 0.1, lambda = 1e-3;
+    std::string decomposition = "per-point";
+    std::string on_trim_failure = "continue";
+    int threads = 0;
+    std::string out_dir;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+      "compare",
+      "Simulate several models from the same trim on the same grid; print the error index J1..J5 of each "
+      "against the first");
+  args->aircraft.add_to(sub);
+  args->point.add_to(sub, false);
+  std::string names;
+  for (std::string_view n : kModelNames) names += (names.empty() ? "" : ",") + std::string(n);
+  sub->add_option("--models", args->models, "Comma-separated models, the first is the reference (from: " + names + ")")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub->add_option("--input", args->inputs,
+                  "Input increment, repeatable (grammar of `simulate --help`), e.g. elevator=step:2:-0.5");
+  sub->add_option("--duration", args->sim.duration_s, "Simulated time, s")->capture_default_str();
+  sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second (the error index grid)")
+      ->capture_default_str();
+  sub->add_option("--integrator", args->integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
+      ->check(CLI::IsMember({"dopri5", "rk4"}));
+  sub->add_option("--rtol", args->sim.rtol, "DOPRI5 relative tolerance")->capture_default_str();
+  sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
+  sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
+  auto* ta = sub->add_option("--trim-alpha", args->trim_alpha_deg,
+                             "Function Substitution / eq. (31) trim point alpha, deg (default: --alpha)");
+  auto* tv = sub->add_option("--trim-speed", args->trim_speed_m_s, "... trim point speed, m/s (default: --speed)");
+  auto* th = sub->add_option("--trim-altitude", args->trim_altitude_m, "... trim point altitude, m (default: --altitude)");
+  sub->add_option("--gamma", args->gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
+  sub->add_option("--decomposition", args->decomposition, "Function Substitution LP: per-point or global")
+      ->capture_default_str();
+  sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
+  sub->add_option("--on-trim-failure", args->on_trim_failure,
+                  "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
+      ->check(CLI::IsMember({"stop", "continue"}))
+      ->capture_default_str();
+  sub->add_option("--threads", args->threads, "Models simulated in parallel (0 = all cores)")->capture_default_str();
+  sub->add_option("--out-dir", args->out_dir, "Also write one CSV per run, <dir>/<model>.csv (atomically)");
+  sub->add_flag("--json", args->json, "Print one JSON object instead of the table");
+
+  auto run = [args, ta, tv, th]() {
+    ComparisonOptions o;
+    o.models = args->models;
+    o.alpha_rad = args->point.alpha_deg * units::kDegToRad;
+    o.speed_m_s = args->point.speed_m_s;
+    o.altitude_m = args->point.altitude_m;
+    o.input_specs = args->inputs;
+    o.sim = args->sim;
+    o.sim.integrator = parse_integrator_kind(args->integrator);
+    o.factory.trim_alpha_rad = (ta->count() ? args->trim_alpha_deg : args->point.alpha_deg) * units::kDegToRad;
+    o.factory.trim_speed_m_s = tv->count() ? args->trim_speed_m_s : args->point.speed_m_s;
+    o.factory.trim_altitude_m = th->count() ? args->trim_altitude_m : args->point.altitude_m;
+    o.factory.gamma = args->gamma;
+    o.factory.lambda = args->lambda;
+    o.factory.decomposition_method = parse_decomposition_method(args->decomposition);
+    o.factory.trim_failure_policy = parse_trim_failure_policy(args->on_trim_failure);
+    o.threads = args->threads;
+    o.Validate();
+    const std::filesystem::path out_dir(args->out_dir);
+    if (!args->out_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(out_dir, ec);
+      check_writable(out_dir / (o.models.front() + ".csv"));
+    }
+    o.signals = parse_input_specs(args->inputs, std::filesystem::current_path());
+    const auto ac = args->aircraft.load();
+    const AeroOptions aero = args->aircraft.aero_options();
+    const ComparisonResult result = compare_models(ac, aero, o, &interrupt_flag());
+    if (interrupt_flag().load()) {
+      std::cerr << "aerolpv: interrupted; no output written" << std::endl;
+      return 130;
+    }
+    if (!result.trim.acceptable) {
+      std::cerr << "aerolpv: warning: starting from an unacceptable trim: " << result.trim.message;
+      for (const auto& v : result.trim.violations) std::cerr << "; " << v.describe();
+      std::cerr << std::endl;
+    }
+    if (!args->out_dir.empty()) {
+      for (const ComparisonRow& r : result.rows) {
+        if (!r.run.simulated) continue;
+        AtomicFile f(out_dir / (r.run.label + ".csv"));
+        write_simulation_csv(*ac, aero, r.run.result, f.stream());
+        f.commit();
+      }
+    }
+    if (args->json) {
+      print_json_line(result.to_json(true).dump());
+    } else {
+      std::cout << result.Table();
+      std::cout << fmt::format("wall time {:.2f} s", result.wall_time_s);
+      for (const ComparisonRow& r : result.rows) {
+        std::cout << fmt::format("; {} {:.2f} s", r.run.label, r.run.build_time_s + r.run.simulate_time_s);
+      }
+      std::cout << std::endl;
+    }
+    return result.all_completed() ? 0 : 1;
+  };
+  return {sub, run};
+}
+
+}  // namespace aerolpv::cli

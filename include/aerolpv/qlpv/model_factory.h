@@ -1,0 +1,74 @@
+/// @file
+/// Builds any simulatable model by name, for the CLI (`aerolpv simulate
+/// --model NAME ...`) and the Python bindings: `nonlinear`, `qlpv-form`,
+/// `jacobian`, `jacobian-grid`, `state`, `function`.
+///
+/// | name            | model                                   | options used                                  |
+/// |-----------------|-----------------------------------------|-----------------------------------------------|
+/// | `nonlinear`     | model/nonlinear_model.h                 | -                                             |
+/// | `qlpv-form`     | eq. (31) form, qlpv/qlpv_form_model.h   | trim point: theta_eq = trim alpha, q_eq = 0   |
+/// | `jacobian`      | re-trimming Jacobian, jacobian_model.h  | trim failure policy / criterion               |
+/// | `jacobian-grid` | gridded Jacobian, jacobian_grid_model.h | jacobian_grid, trim point (a node), policy, grid criterion |
+/// | `state`         | state_transformation_model.h            | trim failure policy / criterion               |
+/// | `function`      | function_substitution_model.h           | trim point, gamma, method, lambda, function_grid |
+///
+/// The trim point (`--trim-alpha/--trim-speed/--trim-altitude`) is the
+/// Function Substitution trim point, the expansion point of the eq. (31)
+/// form (level flight: theta_eq = alpha, q_eq = 0) and a node of the
+/// `jacobian-grid` grid: pass the trim the simulation starts from.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string_view>
+
+#include "aerolpv/aero/aero_options.h"
+#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/model/dynamic_model.h"
+#include "aerolpv/qlpv/function_decomposition.h"
+#include "aerolpv/qlpv/gridded_lpv_model.h"
+#include "aerolpv/qlpv/trim_failure_policy.h"
+
+namespace aerolpv {
+
+/// The model names make_model() accepts.
+inline constexpr std::array<std::string_view, 6> kModelNames = {"nonlinear", "qlpv-form", "jacobian",
+                                                                "jacobian-grid", "state", "function"};
+
+/// Options of make_model(); each model uses the fields in the file's table.
+struct ModelFactoryOptions {
+  double trim_alpha_rad = 2.29 * units::kDegToRad;  ///< `--trim-alpha` (deg at the CLI)
+  double trim_speed_m_s = 203.0;                    ///< `--trim-speed`
+  double trim_altitude_m = 7000.0;                  ///< `--trim-altitude`
+  double gamma = 0.1;                               ///< Function Substitution band Gamma, >= 0
+  DecompositionMethod decomposition_method = DecompositionMethod::kPerPoint;
+  double lambda = 1e-3;                             ///< global LP smoothness weight, >= 0
+  TrimFailurePolicy trim_failure_policy = TrimFailurePolicy::kContinue;
+  /// What counts as a trim failure in `jacobian` and `state`.
+  TrimFailureCriterion trim_failure_criterion = TrimFailureCriterion::kNotAcceptable;
+  /// What counts as a failed grid point in `jacobian-grid` (see
+  /// JacobianGridModelOptions::criterion for why the default differs).
+  TrimFailureCriterion grid_failure_criterion = TrimFailureCriterion::kNotConverged;
+  LpvGridOptions jacobian_grid;                     ///< grid of `jacobian-grid`
+  /// Insert the trim point into the `jacobian-grid` axes (unless
+  /// jacobian_grid.insert_point is set): a simulation started at that trim is
+  /// then at rest in the model (between nodes the interpolated trim is not an
+  /// equilibrium).
+  bool insert_trim_point = true;
+  /// Grid (and insert_trim_point, scales) of `function`; its gamma, method and
+  /// lambda are overridden by the fields above.
+  FunctionDecompositionOptions function_grid;
+
+  /// @throws InputError naming the field.
+  void Validate() const;
+};
+
+/// A new model called `name` (one of kModelNames).
+/// @throws InputError listing the allowed names for an unknown name, for a
+///   null aircraft, invalid options, or a model that cannot be built (e.g. a
+///   Function Substitution trim point that does not trim acceptably).
+std::unique_ptr<DynamicModel> make_model(std::string_view name, std::shared_ptr<const Aircraft> aircraft,
+                                         const AeroOptions& aero, const ModelFactoryOptions& options = {});
+
+}  // namespace aerolpv

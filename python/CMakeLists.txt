@@ -1,0 +1,57 @@
+# The Python package `aerolpv`: the pybind11 module `aerolpv._core` plus the
+# pure-Python files in python/aerolpv/, built against Debian's /usr/bin/python3
+# (which has numpy, scipy, matplotlib and pytest from the archive).
+#
+# Build tree: ${CMAKE_BINARY_DIR}/python/aerolpv/ holds _core*.so and copies
+# of the .py files, so `PYTHONPATH=build/python python3 -c "import aerolpv"`
+# works without installing (the tests use this).
+# Install: component `python` into AEROLPV_PYTHON_INSTALL_DIR (default: the
+# interpreter's platlib, /usr/local/lib/python3.11/dist-packages on Debian):
+#   cmake --install build --component python
+# (scripts/build.sh does this when the directory is writable).
+
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+    "Python interpreter the aerolpv module is built for (Debian's, with numpy/scipy)")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+file(GLOB AEROLPV_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+pybind11_add_module(aerolpv_python MODULE NO_EXTRAS ${AEROLPV_PY_SOURCES})
+set_target_properties(aerolpv_python PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/aerolpv
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(aerolpv_python PRIVATE aerolpv::aerolpv)
+target_compile_options(aerolpv_python PRIVATE ${AEROLPV_WARNINGS})
+target_compile_definitions(aerolpv_python PRIVATE AEROLPV_VERSION="${PROJECT_VERSION}")
+
+# The pure-Python files, copied next to the module whenever they change.
+file(GLOB AEROLPV_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerolpv/*.py)
+set(AEROLPV_PY_COPIES)
+foreach(f ${AEROLPV_PY_FILES})
+  get_filename_component(name ${f} NAME)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/aerolpv/${name})
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${out}
+    DEPENDS ${f}
+    COMMENT "aerolpv python: ${name}")
+  list(APPEND AEROLPV_PY_COPIES ${out})
+endforeach()
+add_custom_target(aerolpv_python_files ALL DEPENDS ${AEROLPV_PY_COPIES})
+add_dependencies(aerolpv_python aerolpv_python_files)
+
+# Where `cmake --install --component python` puts the package.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+  OUTPUT_VARIABLE AEROLPV_DEFAULT_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(AEROLPV_PYTHON_INSTALL_DIR "${AEROLPV_DEFAULT_PYTHON_DIR}" CACHE PATH
+    "Directory the aerolpv Python package is installed into (component python)")
+install(TARGETS aerolpv_python
+  LIBRARY DESTINATION ${AEROLPV_PYTHON_INSTALL_DIR}/aerolpv COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES ${AEROLPV_PY_FILES}
+  DESTINATION ${AEROLPV_PYTHON_INSTALL_DIR}/aerolpv COMPONENT python EXCLUDE_FROM_ALL)
+# A copy of the built-in data inside the package: found when neither
+# $AEROLPV_DATA_DIR nor the source tree nor an installed data directory is.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/
+  DESTINATION ${AEROLPV_PYTHON_INSTALL_DIR}/aerolpv/data COMPONENT python EXCLUDE_FROM_ALL)

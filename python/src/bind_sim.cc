@@ -1,0 +1,431 @@
+// Simulation (sim/simulator.h), input signals (sim/signals.h), models as
+// Python objects (model/dynamic_model.h), the simulation CSV
+// (io/simulation_csv.h) and the error index (analysis/error_index.h).
+
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/analysis/error_index.h"
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/io/atomic_file.h"
+#include "aerolpv/io/simulation_csv.h"
+#include "aerolpv/model/nonlinear_model.h"
+#include "aerolpv/sim/signals.h"
+#include "aerolpv/sim/simulator.h"
+#include "aerolpv/trim/trim.h"
+#include "bind_sim.h"
+
+namespace aerolpv::python {
+
+namespace {
+
+using units::kDegToRad;
+using units::kRadToDeg;
+
+std::vector<std::string> to_specs(py::handle inputs) {
+  std::vector<std::string> specs;
+  if (inputs.is_none()) return specs;
+  if (py::isinstance<py::str>(inputs)) return {inputs.cast<std::string>()};
+  for (py::handle h : inputs) {
+    if (!py::isinstance<py::str>(h)) {
+      throw InputError(fmt::format("inputs must be a list of spec strings like 'elevator=step:2:-0.5', got a {}",
+                                   py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>()));
+    }
+    specs.push_back(h.cast<std::string>());
+  }
+  return specs;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : "; ") + s;
+  return out;
+}
+
+/// `inputs`: None, a spec string, a list of spec strings or an InputSignals.
+InputSignals to_signals(py::handle inputs, const std::string& base_dir, std::string* description) {
+  if (py::isinstance<InputSignals>(inputs)) {
+    if (description) *description = "(InputSignals)";
+    return inputs.cast<InputSignals>();
+  }
+  const std::vector<std::string> specs = to_specs(inputs);
+  if (description) *description = join(specs);
+  return parse_input_specs(specs, base_dir.empty() ? std::filesystem::current_path()
+                                                   : std::filesystem::path(base_dir));
+}
+
+SimulationOptions make_options(const std::string& integrator, double duration_s, double rate_hz,
+                               double rtol, double atol, double max_step_s, double min_step_s,
+                               double fixed_step_s) {
+  SimulationOptions o;
+  o.integrator = parse_integrator_kind(integrator);
+  o.duration_s = duration_s;
+  o.output_rate_hz = rate_hz;
+  o.rtol = rtol;
+  o.atol = atol;
+  o.max_step_s = max_step_s;
+  o.min_step_s = min_step_s;
+  o.fixed_step_s = fixed_step_s;
+  o.Validate();
+  return o;
+}
+
+Eigen::VectorXd column(const PySimulationResult& r, int i, double scale) {
+  return r.x.col(i) * scale;
+}
+
+Eigen::VectorXd input_column(const PySimulationResult& r, int i, double scale) {
+  return r.u.col(i) * scale;
+}
+
+/// (t, states) of a SimulationResult or a (t, x) pair of arrays.
+void to_run(py::handle obj, const char* name, std::vector<double>& t, std::vector<StateVectord>& x) {
+  if (py::isinstance<PySimulationResult>(obj)) {
+    const auto& r = obj.cast<const PySimulationResult&>();
+    t = r.raw.time_s;
+    x = r.raw.states;
+    return;
+  }
+  if (!py::isinstance<py::tuple>(obj) || py::len(obj) != 2) {
+    throw InputError(fmt::format("{} must be a SimulationResult or a tuple (t, x) of arrays", name));
+  }
+  py::tuple tup = obj.cast<py::tuple>();
+  const std::string tn = std::string(name) + "[0] (t)";
+  const std::string xn = std::string(name) + "[1] (x)";
+  const Eigen::VectorXd tv = to_vector(tup[0], tn.c_str());
+  const Eigen::MatrixXd xm = to_matrix(tup[1], xn.c_str(), static_cast<int>(tv.size()), kNumStates);
+  t.assign(tv.data(), tv.data() + tv.size());
+  x.resize(static_cast<size_t>(tv.size()));
+  for (Eigen::Index k = 0; k < tv.size(); ++k) x[static_cast<size_t>(k)] = xm.row(k).transpose();
+}
+
+}  // namespace
+
+PySimulationResult make_result(SimulationResult r, std::optional<TrimResult> trim, AircraftPtr ac,
+                               AeroOptions aero, std::string model_name, std::string inputs) {
+  PySimulationResult out;
+  const auto n = static_cast<Eigen::Index>(r.time_s.size());
+  out.t.resize(n);
+  out.x.resize(n, kNumStates);
+  out.u.resize(n, kNumInputs);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto ks = static_cast<size_t>(k);
+    out.t(k) = r.time_s[ks];
+    out.x.row(k) = r.states[ks].transpose();
+    out.u.row(k) = r.inputs[ks].transpose();
+  }
+  out.raw = std::move(r);
+  out.trim = std::move(trim);
+  out.aircraft = std::move(ac);
+  out.aero = aero;
+  out.model_name = std::move(model_name);
+  out.inputs_description = std::move(inputs);
+  return out;
+}
+
+void bind_sim(py::module_& m) {
+  // ------------------------------------------------------------ signals
+  py::class_<InputSignals>(
+      m, "InputSignals",
+      "Input increments added to the trim controls, per channel (sim/signals.h). Build\n"
+      "with parse_input_specs(['elevator=step:2:-0.5', ...]). Amplitudes in the specs are in\n"
+      "deg (elevator, stabilizer) and N per engine (thrust); values returned here are SI.")
+      .def(
+          "increment_at",
+          [](const InputSignals& s, double t_s) {
+            return Eigen::VectorXd(s.increment_at(finite("t_s", t_s)));
+          },
+          py::arg("t_s"), "Increment [elevator rad, stabilizer rad, thrust N] at t_s (right-continuous).")
+      .def(
+          "increment_left_of",
+          [](const InputSignals& s, double t_s) {
+            return Eigen::VectorXd(s.increment_left_of(finite("t_s", t_s)));
+          },
+          py::arg("t_s"), "Left limit of the increment at t_s.")
+      .def(
+          "increments",
+          [](const InputSignals& s, py::handle t) {
+            const Eigen::VectorXd tv = to_vector(t, "t");
+            SampleMatrix3 out(tv.size(), kNumInputs);
+            for (Eigen::Index k = 0; k < tv.size(); ++k) out.row(k) = s.increment_at(tv(k)).transpose();
+            return out;
+          },
+          py::arg("t"), "Increments at each time of a 1-D array t (s): shape (N, 3), SI.")
+      .def("discontinuities", &InputSignals::discontinuities, py::arg("t0_s"), py::arg("t1_s"),
+           "Breakpoints of all signals strictly inside (t0_s, t1_s), s, ascending.")
+      .def_property_readonly("piecewise_constant", &InputSignals::piecewise_constant)
+      .def_property_readonly("empty", &InputSignals::empty)
+      .def("__repr__", [](const InputSignals& s) {
+        std::string d;
+        for (const auto* ch : {&s.elevator, &s.stabilizer, &s.thrust}) {
+          for (const Signal& sig : *ch) d += (d.empty() ? "" : ", ") + sig.description();
+        }
+        return "<InputSignals " + (d.empty() ? std::string("(none)") : d) + ">";
+      });
+
+  m.def(
+      "parse_input_specs",
+      [](py::handle specs, const std::string& base_dir) {
+        return to_signals(specs, base_dir, nullptr);
+      },
+      py::arg("specs"), py::arg("base_dir") = "",
+      "Parses input specs (the CLI's --input grammar): 'elevator=step:T:DEG',\n"
+      "'stabilizer=pulses:T0-T1:DEG,...', 'stabilizer=doublet:T0:HALF_WIDTH_S:DEG',\n"
+      "'thrust=step:T:N', 'elevator=csv:FILE' (relative to base_dir, default the current\n"
+      "directory). Raises InputError quoting the spec for a malformed one, DataError for a\n"
+      "bad CSV file.");
+
+  // ------------------------------------------------------------ models
+  py::class_<DynamicModel, ModelPtr>(
+      m, "DynamicModel",
+      "A simulatable model xdot = f(t, x, u) on the five states and three inputs\n"
+      "(model/dynamic_model.h): the nonlinear model or a quasi-LPV model (make_model).")
+      .def_property_readonly("name", &DynamicModel::name)
+      .def(
+          "derivatives",
+          [](const DynamicModel& model, double t_s, py::handle x, py::handle u) {
+            const StateVectord xs = to_state(x, "x");
+            const InputVectord us = to_input(u, "u");
+            StateVectord xdot;
+            EvalDiagnostics diag;
+            model.derivatives(finite("t_s", t_s), xs, us, xdot, diag);
+            if (diag.stop_requested) throw Error(diag.stop_message);
+            return to_numpy(xdot.data(), kNumStates);
+          },
+          py::arg("t_s"), py::arg("x"), py::arg("u"),
+          "xdot at time t_s (s), state x (5,) and absolute input u (3,), SI. Raises\n"
+          "aerolpv.Error with the model's message if the model cannot go on there (e.g. no\n"
+          "trim for a State Transformation model).")
+      .def("__repr__", [](const DynamicModel& model) { return "<aerolpv.DynamicModel '" + model.name() + "'>"; });
+
+  m.def(
+      "nonlinear_model",
+      [](const AircraftHandle& a, py::handle aero) -> ModelPtr {
+        return std::make_shared<NonlinearModel>(a.ptr, to_aero(aero));
+      },
+      py::arg("aircraft"), py::arg("aero") = "reduced", "The nonlinear model as a DynamicModel.");
+
+  m.def("model_names", &model_names, "The model names simulate() and make_model() accept.");
+
+  // ------------------------------------------------------------ summary
+  py::class_<SimulationSummary>(
+      m, "SimulationSummary",
+      "What happened in a simulation (sim/simulator.h). str() brief, repr() full report.")
+      .def_property_readonly("status", [](const SimulationSummary& s) { return std::string(to_string(s.status)); },
+                             "'completed', 'stopped_by_model', 'step_size_collapse', "
+                             "'non_finite_state' or 'interrupted'.")
+      .def_property_readonly("completed", &SimulationSummary::completed)
+      .def_readonly("message", &SimulationSummary::message)
+      .def_readonly("model_name", &SimulationSummary::model_name)
+      .def_readonly("final_time_s", &SimulationSummary::final_time_s)
+      .def_readonly("output_samples", &SimulationSummary::output_samples)
+      .def_readonly("segments", &SimulationSummary::segments)
+      .def_readonly("accepted_steps", &SimulationSummary::accepted_steps)
+      .def_readonly("rejected_steps", &SimulationSummary::rejected_steps)
+      .def_readonly("rhs_evaluations", &SimulationSummary::rhs_evaluations)
+      .def_readonly("min_step_s", &SimulationSummary::min_step_s)
+      .def_readonly("max_step_s", &SimulationSummary::max_step_s)
+      .def_readonly("clamped_lookups", &SimulationSummary::clamped_lookups)
+      .def_readonly("first_clamped_table", &SimulationSummary::first_clamped_table)
+      .def_readonly("trim_failures", &SimulationSummary::trim_failures)
+      .def_readonly("first_trim_failure_time_s", &SimulationSummary::first_trim_failure_time_s)
+      .def_readonly("wall_time_s", &SimulationSummary::wall_time_s)
+      .def("brief_report", &SimulationSummary::BriefReport)
+      .def("full_report", &SimulationSummary::FullReport)
+      .def("to_dict", [](const SimulationSummary& s) { return json_to_dict(s.to_json()); })
+      .def("__str__", &SimulationSummary::BriefReport)
+      .def("__repr__", &SimulationSummary::FullReport);
+
+  // ------------------------------------------------------------ result
+  py::class_<PySimulationResult>(
+      m, "SimulationResult",
+      "Samples of a simulation as numpy arrays: t (N,) s; x (N, 5) SI states [alpha rad,\n"
+      "q rad/s, V m/s, theta rad, h m]; u (N, 3) absolute inputs [elevator rad, stabilizer\n"
+      "rad, thrust N per engine] (read-only views). Named accessors in user units\n"
+      "(alpha_deg, q_deg_s, speed_m_s, theta_deg, altitude_m, elevator_deg, stabilizer_deg,\n"
+      "thrust_n), the summary, and the trim the run started from.")
+      .def_property_readonly("t", [](const PySimulationResult& r) -> const Eigen::VectorXd& { return r.t; },
+                             "Sample times, s, shape (N,).")
+      .def_property_readonly("x", [](const PySimulationResult& r) -> const SampleMatrix5& { return r.x; },
+                             "States, shape (N, 5), SI.")
+      .def_property_readonly("u", [](const PySimulationResult& r) -> const SampleMatrix3& { return r.u; },
+                             "Absolute inputs, shape (N, 3), SI.")
+      .def_property_readonly("alpha_deg", [](const PySimulationResult& r) { return column(r, StateIndex::kAlpha, kRadToDeg); })
+      .def_property_readonly("q_deg_s", [](const PySimulationResult& r) { return column(r, StateIndex::kPitchRate, kRadToDeg); })
+      .def_property_readonly("speed_m_s", [](const PySimulationResult& r) { return column(r, StateIndex::kSpeed, 1.0); })
+      .def_property_readonly("theta_deg", [](const PySimulationResult& r) { return column(r, StateIndex::kPitch, kRadToDeg); })
+      .def_property_readonly("altitude_m", [](const PySimulationResult& r) { return column(r, StateIndex::kAltitude, 1.0); })
+      .def_property_readonly("elevator_deg", [](const PySimulationResult& r) { return input_column(r, InputIndex::kElevator, kRadToDeg); })
+      .def_property_readonly("stabilizer_deg", [](const PySimulationResult& r) { return input_column(r, InputIndex::kStabilizer, kRadToDeg); })
+      .def_property_readonly("thrust_n", [](const PySimulationResult& r) { return input_column(r, InputIndex::kThrust, 1.0); },
+                             "Thrust per engine, N.")
+      .def_property_readonly("summary", [](const PySimulationResult& r) { return r.raw.summary; })
+      .def_property_readonly("completed", [](const PySimulationResult& r) { return r.raw.summary.completed(); })
+      .def_readonly("trim", &PySimulationResult::trim, "The TrimResult the run started from (or None).")
+      .def_readonly("model_name", &PySimulationResult::model_name)
+      .def_readonly("inputs", &PySimulationResult::inputs_description, "The input specs, joined by '; '.")
+      .def(
+          "to_csv",
+          [](const PySimulationResult& r, const std::string& path) {
+            if (!r.aircraft) throw InputError("this result has no aircraft attached; cannot write the CSV");
+            AtomicFile file(path);
+            write_simulation_csv(*r.aircraft, r.aero, r.raw, file.stream());
+            file.commit();
+          },
+          py::arg("path"),
+          "Writes the CLI's simulation CSV (time_s, alpha_deg, ..., gamma_deg) atomically.\n"
+          "Raises OutputError for an unwritable path.")
+      .def("to_dict",
+           [](const PySimulationResult& r) {
+             py::dict d;
+             d["model"] = r.model_name;
+             d["inputs"] = r.inputs_description;
+             d["summary"] = json_to_dict(r.raw.summary.to_json());
+             d["trim"] = r.trim ? py::object(json_to_dict(r.trim->to_json())) : py::object(py::none());
+             d["t"] = r.t;
+             d["x"] = r.x;
+             d["u"] = r.u;
+             return d;
+           },
+           "Summary, trim and the arrays (t, x, u) as a dict.")
+      .def("__len__", [](const PySimulationResult& r) { return r.t.size(); })
+      .def("__str__", [](const PySimulationResult& r) { return r.raw.summary.BriefReport(); })
+      .def("__repr__", [](const PySimulationResult& r) {
+        return fmt::format("<aerolpv.SimulationResult model '{}', {} samples, {}>", r.model_name,
+                           r.t.size(), r.raw.summary.BriefReport());
+      });
+
+  // ------------------------------------------------------------ simulate
+  m.def(
+      "simulate",
+      [](const std::string& model_name, double alpha_deg, double speed_m_s, double altitude_m,
+         py::handle inputs, double duration_s, double rate_hz, std::optional<AircraftHandle> aircraft,
+         py::handle aero, const std::string& integrator, double rtol, double atol, double max_step_s,
+         double min_step_s, double fixed_step_s, const std::string& base_dir,
+         bool allow_unacceptable_trim, py::dict model_options) {
+        const SimulationOptions o = make_options(integrator, duration_s, rate_hz, rtol, atol,
+                                                 max_step_s, min_step_s, fixed_step_s);
+        // Default: the package's cached built-in B747 (aerolpv.default_aircraft()).
+        const AircraftHandle ac =
+            aircraft ? *aircraft
+                     : py::module_::import("aerolpv").attr("default_aircraft")().cast<AircraftHandle>();
+        const AeroOptions opt = to_aero(aero);
+        std::string description;
+        const InputSignals signals = to_signals(inputs, base_dir, &description);
+        const TrimResult trim = trim_level_flight(ac.get(), opt, finite("alpha_deg", alpha_deg) * kDegToRad,
+                                                  speed_m_s, altitude_m);
+        if (!trim.converged || (!trim.acceptable && !allow_unacceptable_trim)) {
+          std::string why = trim.message;
+          for (const auto& v : trim.violations) why += "; " + v.describe();
+          throw InputError(fmt::format(
+              "cannot start: the trim at alpha {} deg, {} m/s, {} m is not {}: {}{}", alpha_deg,
+              speed_m_s, altitude_m, trim.converged ? "acceptable" : "converged", why,
+              trim.converged ? " (pass allow_unacceptable_trim=True to start from it anyway)" : ""));
+        }
+        const ModelPtr model = make_named_model(model_name, ac, opt, trim, model_options);
+        SimulationResult r;
+        {
+          py::gil_scoped_release release;
+          r = simulate(*model, trim.state.to_vector(), trim.controls.to_vector(), signals, o);
+        }
+        return make_result(std::move(r), trim, ac.ptr, opt, model->name(), description);
+      },
+      py::arg("model_name") = "nonlinear", py::arg("alpha_deg") = 2.29, py::arg("speed_m_s") = 203.0,
+      py::arg("altitude_m") = 7000.0, py::arg("inputs") = py::none(), py::arg("duration_s") = 60.0,
+      py::arg("rate_hz") = 10.0, py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
+      py::arg("integrator") = "dopri5", py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10,
+      py::arg("max_step_s") = 1.0, py::arg("min_step_s") = 1e-10, py::arg("fixed_step_s") = 0.01,
+      py::arg("base_dir") = "", py::arg("allow_unacceptable_trim") = false,
+      py::arg("model_options") = py::dict(),
+      "Trims in paper mode at (alpha_deg, speed_m_s, altitude_m), builds the model\n"
+      "`model_name` (see model_names(): 'nonlinear' and the quasi-LPV models) at that trim,\n"
+      "applies the input increments `inputs` (spec strings as the CLI's --input, e.g.\n"
+      "['elevator=step:2:-0.5'], or an InputSignals) and integrates duration_s seconds,\n"
+      "sampling at rate_hz. Integrator 'dopri5' (rtol, atol state-scaled, max_step_s,\n"
+      "min_step_s) or 'rk4' (fixed_step_s). aircraft: default default_aircraft(). model_options:\n"
+      "model-specific settings passed to make_model (e.g. the Function Substitution trim\n"
+      "point). Returns a SimulationResult; a run that stops early is reported in its\n"
+      "summary, never raised. Raises InputError for bad arguments or a trim that is not\n"
+      "acceptable (unless allow_unacceptable_trim=True).");
+
+  m.def(
+      "simulate_model",
+      [](const ModelPtr& model, py::handle x0, py::handle u_trim, py::handle inputs,
+         double duration_s, double rate_hz, const std::string& integrator, double rtol, double atol,
+         double max_step_s, double min_step_s, double fixed_step_s, const std::string& base_dir,
+         std::optional<AircraftHandle> aircraft, py::handle aero) {
+        if (!model) throw InputError("model is None");
+        const SimulationOptions o = make_options(integrator, duration_s, rate_hz, rtol, atol,
+                                                 max_step_s, min_step_s, fixed_step_s);
+        const StateVectord x = to_state(x0, "x0");
+        const InputVectord u = to_input(u_trim, "u_trim");
+        std::string description;
+        const InputSignals signals = to_signals(inputs, base_dir, &description);
+        SimulationResult r;
+        {
+          py::gil_scoped_release release;
+          r = simulate(*model, x, u, signals, o);
+        }
+        return make_result(std::move(r), std::nullopt, aircraft ? aircraft->ptr : nullptr, to_aero(aero),
+                           model->name(), description);
+      },
+      py::arg("model"), py::arg("x0"), py::arg("u_trim"), py::arg("inputs") = py::none(),
+      py::arg("duration_s") = 60.0, py::arg("rate_hz") = 10.0, py::arg("integrator") = "dopri5",
+      py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10, py::arg("max_step_s") = 1.0,
+      py::arg("min_step_s") = 1e-10, py::arg("fixed_step_s") = 0.01, py::arg("base_dir") = "",
+      py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
+      "Simulates a DynamicModel from any state x0 (5,) with inputs u_trim (3,) + the\n"
+      "increments `inputs` (SI vectors; options as simulate()). Pass `aircraft` (and aero)\n"
+      "to be able to write the CSV with to_csv().");
+
+  // ------------------------------------------------------------ error index
+  py::class_<ErrorIndex>(m, "ErrorIndex",
+                         "The error index of Marcos & Balas eqs. (34)-(35) (analysis/error_index.h):\n"
+                         "J (5,) in the paper's order J1 alpha, J2 V, J3 h, J4 theta, J5 q, and their sum.")
+      .def_property_readonly("J", [](const ErrorIndex& e) {
+        return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(e.j.data(), 5));
+      }, "J_1..J_5 (alpha, V, h, theta, q).")
+      .def_property_readonly_static("names", [](py::object) {
+        py::tuple t(5);
+        for (size_t i = 0; i < 5; ++i) t[i] = py::str(ErrorIndex::kNames[i]);
+        return t;
+      })
+      .def_readonly("sum", &ErrorIndex::sum, "J = sum of J_i (the paper's 'average' column).")
+      .def_readonly("t_final_s", &ErrorIndex::t_final_s)
+      .def_readonly("t_common_s", &ErrorIndex::t_common_s)
+      .def_readonly("coverage", &ErrorIndex::coverage, "t_common / t_final (1 for a complete run).")
+      .def_readonly("samples", &ErrorIndex::samples)
+      .def_readonly("floored_samples", &ErrorIndex::floored_samples)
+      .def("brief_report", &ErrorIndex::BriefReport)
+      .def("to_dict", [](const ErrorIndex& e) { return json_to_dict(e.to_json()); })
+      .def("__str__", &ErrorIndex::BriefReport)
+      .def("__repr__", [](const ErrorIndex& e) { return "<aerolpv.ErrorIndex " + e.BriefReport() + ">"; });
+
+  m.def(
+      "error_index",
+      [](py::handle reference, py::handle other, double theta_floor_deg, double altitude_floor_m,
+         double speed_floor_m_s) {
+        std::vector<double> tr, to;
+        std::vector<StateVectord> xr, xo;
+        to_run(reference, "reference", tr, xr);
+        to_run(other, "other", to, xo);
+        ErrorIndexOptions o;
+        o.theta_floor_rad = finite("theta_floor_deg", theta_floor_deg) * kDegToRad;
+        o.altitude_floor_m = altitude_floor_m;
+        o.speed_floor_m_s = speed_floor_m_s;
+        o.Validate();
+        return error_index(tr, xr, to, xo, o);
+      },
+      py::arg("reference"), py::arg("other"), py::arg("theta_floor_deg") = 1.0,
+      py::arg("altitude_floor_m") = 1.0, py::arg("speed_floor_m_s") = 1.0,
+      "The paper's error index of `other` against `reference` (the nonlinear run). Each is a\n"
+      "SimulationResult or a tuple (t, x) with t (N,) s and x (N, 5) SI, on the same time\n"
+      "grid. Floors replace |theta|, |h|, |V| of the reference where they are smaller.\n"
+      "Raises InputError for different grids, empty or non-finite runs.");
+}
+
+}  // namespace aerolpv::python

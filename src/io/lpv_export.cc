@@ -1,0 +1,848 @@
+#include "aerolpv/io/lpv_export.h"
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/io/atomic_file.h"
+#include "aerolpv/io/mat_export.h"
+#include "aerolpv/trim/trim_map.h"
+
+namespace aerolpv {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using units::kRadToDeg;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Names of the fixed members; a field may not reuse them.
+const std::set<std::string>& reserved_names() {
+  static const std::set<std::string> names = {
+      "A", "B", "x_eq", "u_eq", "mask", "alpha_deg", "alpha_rad", "speed_m_s", "altitude_m",
+      "state_names", "state_units", "input_names", "input_units", "scheduling_names",
+      "scheduling_units", "model", "description", "aircraft", "aero", "index_order",
+      "field_names", "field_units", "field_descriptions", "field_kinds", "format", "version"};
+  return names;
+}
+
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 63 || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+double num_of(const json& j, const std::string& where) {
+  if (j.is_null()) return kNaN;
+  if (!j.is_number()) throw DataError(fmt::format("LPV export JSON: {} must be a number or null", where));
+  return j.get<double>();
+}
+
+const json& key(const json& j, const char* name) {
+  if (!j.is_object() || !j.contains(name)) {
+    throw DataError(fmt::format("LPV export JSON: missing key '{}'", name));
+  }
+  return j.at(name);
+}
+
+std::vector<double> number_list(const json& j, const std::string& where) {
+  if (!j.is_array()) throw DataError(fmt::format("LPV export JSON: {} must be an array", where));
+  std::vector<double> out;
+  for (size_t i = 0; i < j.size(); ++i) out.push_back(num_of(j[i], fmt::format("{}[{}]", where, i)));
+  return out;
+}
+
+std::vector<std::string> string_list(const json& j, const std::string& where) {
+  if (!j.is_array()) throw DataError(fmt::format("LPV export JSON: {} must be an array", where));
+  std::vector<std::string> out;
+  for (const auto& e : j) {
+    if (!e.is_string()) throw DataError(fmt::format("LPV export JSON: {} must hold strings", where));
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+/// One value (element shape `shape`, column-major data at `d`) as nested JSON.
+json element_json(const std::vector<int>& shape, const double* d, bool logical) {
+  auto one = [&](double v) { return logical ? json(v != 0.0) : num(v); };
+  if (shape.empty()) return one(d[0]);
+  if (shape.size() == 1) {
+    json a = json::array();
+    for (int i = 0; i < shape[0]; ++i) a.push_back(one(d[i]));
+    return a;
+  }
+  json rows = json::array();
+  for (int r = 0; r < shape[0]; ++r) {
+    json row = json::array();
+    for (int c = 0; c < shape[1]; ++c) row.push_back(one(d[r + shape[0] * c]));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// Reads one nested value back into `d` (column-major).
+void element_from_json(const json& j, const std::vector<int>& shape, double* d, const std::string& where) {
+  auto one = [&](const json& v, const std::string& w) {
+    if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
+    return num_of(v, w);
+  };
+  if (shape.empty()) {
+    d[0] = one(j, where);
+    return;
+  }
+  if (!j.is_array() || static_cast<int>(j.size()) != shape[0]) {
+    throw DataError(fmt::format("LPV export JSON: {} must be an array of {} entries", where, shape[0]));
+  }
+  if (shape.size() == 1) {
+    for (int i = 0; i < shape[0]; ++i) d[i] = one(j[static_cast<size_t>(i)], fmt::format("{}[{}]", where, i));
+    return;
+  }
+  for (int r = 0; r < shape[0]; ++r) {
+    const json& row = j[static_cast<size_t>(r)];
+    if (!row.is_array() || static_cast<int>(row.size()) != shape[1]) {
+      throw DataError(fmt::format("LPV export JSON: {}[{}] must be an array of {} entries", where, r, shape[1]));
+    }
+    for (int c = 0; c < shape[1]; ++c) {
+      d[r + shape[0] * c] = one(row[static_cast<size_t>(c)], fmt::format("{}[{}][{}]", where, r, c));
+    }
+  }
+}
+
+size_t product(const std::vector<int>& shape) {
+  size_t n = 1;
+  for (int s : shape) n *= static_cast<size_t>(s);
+  return n;
+}
+
+/// A per-point array (points x element, column-major elements) nested [a][v][h][...].
+json grid_json(const LpvExport& e, const std::vector<int>& shape, const std::vector<double>& data, bool logical) {
+  const size_t ne = product(shape);
+  json out = json::array();
+  for (size_t i = 0; i < e.alpha_rad.size(); ++i) {
+    json ja = json::array();
+    for (size_t j = 0; j < e.speed_m_s.size(); ++j) {
+      json jv = json::array();
+      for (size_t k = 0; k < e.altitude_m.size(); ++k) {
+        jv.push_back(element_json(shape, data.data() + ne * e.index(i, j, k), logical));
+      }
+      ja.push_back(jv);
+    }
+    out.push_back(ja);
+  }
+  return out;
+}
+
+std::vector<double> grid_from_json(const LpvExport& e, const json& j, const std::vector<int>& shape,
+                                   const std::string& where) {
+  const size_t ne = product(shape);
+  std::vector<double> data(ne * e.size(), kNaN);
+  auto check = [&](const json& a, size_t n, const std::string& w) {
+    if (!a.is_array() || a.size() != n) {
+      throw DataError(fmt::format("LPV export JSON: {} must be an array of {} entries", w, n));
+    }
+  };
+  check(j, e.alpha_rad.size(), where);
+  for (size_t i = 0; i < e.alpha_rad.size(); ++i) {
+    const std::string wi = fmt::format("{}[{}]", where, i);
+    check(j[i], e.speed_m_s.size(), wi);
+    for (size_t jj = 0; jj < e.speed_m_s.size(); ++jj) {
+      const std::string wj = fmt::format("{}[{}]", wi, jj);
+      check(j[i][jj], e.altitude_m.size(), wj);
+      for (size_t k = 0; k < e.altitude_m.size(); ++k) {
+        element_from_json(j[i][jj][k], shape, data.data() + ne * e.index(i, jj, k), fmt::format("{}[{}]", wj, k));
+      }
+    }
+  }
+  return data;
+}
+
+template <class M>
+std::vector<double> flatten(const std::vector<M>& v) {
+  std::vector<double> out;
+  out.reserve(v.size() * static_cast<size_t>(M::SizeAtCompileTime));
+  for (const M& m : v) out.insert(out.end(), m.data(), m.data() + m.size());
+  return out;
+}
+
+template <class M>
+std::vector<M> unflatten(const std::vector<double>& d, size_t n) {
+  std::vector<M> out(n);
+  const auto ne = static_cast<size_t>(M::SizeAtCompileTime);
+  for (size_t p = 0; p < n; ++p) out[p] = Eigen::Map<const M>(d.data() + ne * p);
+  return out;
+}
+
+std::string shape_text(const std::vector<int>& shape) {
+  if (shape.empty()) return "scalar";
+  if (shape.size() == 1) return std::to_string(shape[0]);
+  return fmt::format("{}x{}", shape[0], shape[1]);
+}
+
+json names_json(const auto& arr) {
+  json out = json::array();
+  for (auto s : arr) out.push_back(std::string(s));
+  return out;
+}
+
+/// Adds a per-point or constant field; returns its index in `e.fields`
+/// (references into `e.fields` are invalidated by the next add).
+size_t add_field(LpvExport& e, std::string name, std::vector<int> shape, bool per_point,
+                          std::string unit, std::string description, bool logical = false) {
+  LpvExportField f;
+  f.name = std::move(name);
+  f.shape = std::move(shape);
+  f.per_point = per_point;
+  f.logical = logical;
+  f.unit = std::move(unit);
+  f.description = std::move(description);
+  f.data.assign(f.element_count() * (per_point ? e.size() : 1), kNaN);
+  e.fields.push_back(std::move(f));
+  return e.fields.size() - 1;
+}
+
+template <class M>
+void set_element(LpvExportField& f, size_t p, const M& m) {
+  const size_t ne = f.element_count();
+  for (size_t e = 0; e < ne; ++e) f.data[ne * p + e] = m.data()[e];
+}
+
+void set_scalar(LpvExportField& f, size_t p, double v) { f.data[p] = v; }
+
+std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : std::string(); }
+
+std::string aero_name(const AeroOptions& aero) { return std::string(to_string(aero.model)); }
+
+/// The index of each state / input in its vector, for placing the
+/// partitioned blocks of the State Transformation model.
+constexpr std::array<int, 3> kZRows = {StateIndex::kAlpha, StateIndex::kSpeed, StateIndex::kAltitude};
+constexpr std::array<int, 2> kWRows = {StateIndex::kPitchRate, StateIndex::kPitch};
+
+}  // namespace
+
+// ------------------------------------------------------------------ formats
+
+std::string_view to_string(LpvExportFormat format) {
+  switch (format) {
+    case LpvExportFormat::kMat5:
+      return "mat";
+    case LpvExportFormat::kMat73:
+      return "mat73";
+    case LpvExportFormat::kJson:
+      return "json";
+    case LpvExportFormat::kCsv:
+      return "csv";
+  }
+  return "unknown";
+}
+
+LpvExportFormat parse_lpv_export_format(std::string_view name) {
+  if (name == "mat" || name == "mat5" || name == "v5") return LpvExportFormat::kMat5;
+  if (name == "mat73" || name == "v7.3") return LpvExportFormat::kMat73;
+  if (name == "json") return LpvExportFormat::kJson;
+  if (name == "csv") return LpvExportFormat::kCsv;
+  throw InputError(fmt::format("export format '{}' is unknown (allowed: mat, mat73, json, csv)", name));
+}
+
+LpvExportFormat lpv_export_format_for_path(const fs::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".mat") return LpvExportFormat::kMat5;
+  if (ext == ".json") return LpvExportFormat::kJson;
+  if (ext == ".csv") return LpvExportFormat::kCsv;
+  throw InputError(fmt::format(
+      "cannot tell the export format from the file name '{}' (use .mat, .json or .csv, or give the format)",
+      path.string()));
+}
+
+// ------------------------------------------------------------------ LpvExport
+
+size_t LpvExportField::element_count() const { return product(shape); }
+
+const LpvExportField* LpvExport::field(std::string_view name) const {
+  for (const auto& f : fields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+size_t LpvExport::num_usable() const {
+  size_t n = 0;
+  for (uint8_t m : mask) n += m != 0;
+  return n;
+}
+
+void LpvExport::Validate() const {
+  auto axis = [](const char* name, const std::vector<double>& v) {
+    if (v.empty()) throw InputError(fmt::format("LpvExport.{} is empty", name));
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!std::isfinite(v[i])) throw InputError(fmt::format("LpvExport.{}[{}] = {} is not finite", name, i, v[i]));
+      if (i > 0 && !(v[i] > v[i - 1])) {
+        throw InputError(fmt::format("LpvExport.{} is not strictly increasing at index {}", name, i));
+      }
+    }
+  };
+  axis("alpha_rad", alpha_rad);
+  axis("speed_m_s", speed_m_s);
+  axis("altitude_m", altitude_m);
+  const size_t n = size();
+  auto count = [&](const char* name, size_t got) {
+    if (got != n) {
+      throw InputError(fmt::format("LpvExport.{} has {} entries, the grid has {} points", name, got, n));
+    }
+  };
+  count("a", a.size());
+  count("b", b.size());
+  count("x_eq", x_eq.size());
+  count("u_eq", u_eq.size());
+  count("mask", mask.size());
+  std::set<std::string> seen;
+  for (const auto& f : fields) {
+    if (!valid_identifier(f.name)) {
+      throw InputError(fmt::format("LpvExport field name '{}' is not a valid identifier", f.name));
+    }
+    if (reserved_names().count(f.name) || !seen.insert(f.name).second) {
+      throw InputError(fmt::format("LpvExport field name '{}' is reserved or used twice", f.name));
+    }
+    if (f.shape.size() > 2) throw InputError(fmt::format("LpvExport field '{}' has more than 2 dimensions", f.name));
+    for (int s : f.shape) {
+      if (s < 1) throw InputError(fmt::format("LpvExport field '{}' has a dimension < 1", f.name));
+    }
+    const size_t want = f.element_count() * (f.per_point ? n : 1);
+    if (f.data.size() != want) {
+      throw InputError(fmt::format("LpvExport field '{}' has {} values, expected {}", f.name, f.data.size(), want));
+    }
+  }
+}
+
+json LpvExport::to_json() const {
+  json j;
+  j["format"] = "aerolpv-lpv-export";
+  j["version"] = 1;
+  j["model"] = model;
+  j["description"] = description;
+  j["aircraft"] = aircraft;
+  j["aero"] = aero;
+  j["state_names"] = names_json(kStateNames);
+  j["state_units"] = names_json(kStateUnits);
+  j["input_names"] = names_json(kInputNames);
+  j["input_units"] = names_json(kInputUnits);
+  j["scheduling_names"] = json::array({"alpha", "speed", "altitude"});
+  j["scheduling_units"] = json::array({"deg", "m/s", "m"});
+  json ad = json::array();
+  for (double v : alpha_rad) ad.push_back(v * kRadToDeg);
+  j["alpha_deg"] = ad;
+  j["alpha_rad"] = alpha_rad;
+  j["speed_m_s"] = speed_m_s;
+  j["altitude_m"] = altitude_m;
+  j["index_order"] =
+      "grid arrays nested [alpha][speed][altitude][row][col]; numpy shape (Na, Nv, Nh, ...)";
+  j["A"] = grid_json(*this, {kNumStates, kNumStates}, flatten(a), false);
+  j["B"] = grid_json(*this, {kNumStates, kNumInputs}, flatten(b), false);
+  j["x_eq"] = grid_json(*this, {kNumStates}, flatten(x_eq), false);
+  j["u_eq"] = grid_json(*this, {kNumInputs}, flatten(u_eq), false);
+  j["mask"] = grid_json(*this, {}, std::vector<double>(mask.begin(), mask.end()), true);
+  json jf = json::array();  // in order (a JSON object would sort the names)
+  for (const auto& f : fields) {
+    json o;
+    o["name"] = f.name;
+    o["shape"] = f.shape;
+    o["per_point"] = f.per_point;
+    o["logical"] = f.logical;
+    o["unit"] = f.unit;
+    o["description"] = f.description;
+    o["data"] = f.per_point ? grid_json(*this, f.shape, f.data, f.logical)
+                            : element_json(f.shape, f.data.data(), f.logical);
+    jf.push_back(o);
+  }
+  j["fields"] = jf;
+  return j;
+}
+
+LpvExport LpvExport::from_json(const json& j) {
+  if (!j.is_object() || j.value("format", std::string()) != "aerolpv-lpv-export") {
+    throw DataError("LPV export JSON: not an aerolpv LPV export (key 'format' != 'aerolpv-lpv-export')");
+  }
+  auto text = [&](const char* name) {
+    const json& v = key(j, name);
+    if (!v.is_string()) throw DataError(fmt::format("LPV export JSON: '{}' must be a string", name));
+    return v.get<std::string>();
+  };
+  LpvExport e;
+  e.model = text("model");
+  e.description = text("description");
+  e.aircraft = text("aircraft");
+  e.aero = text("aero");
+  e.alpha_rad = number_list(key(j, "alpha_rad"), "alpha_rad");
+  e.speed_m_s = number_list(key(j, "speed_m_s"), "speed_m_s");
+  e.altitude_m = number_list(key(j, "altitude_m"), "altitude_m");
+  if (string_list(key(j, "state_names"), "state_names").size() != kNumStates ||
+      string_list(key(j, "input_names"), "input_names").size() != kNumInputs) {
+    throw DataError("LPV export JSON: state_names / input_names do not match the model's 5 states and 3 inputs");
+  }
+  const size_t n = e.size();
+  e.a = unflatten<StateMatrix>(grid_from_json(e, key(j, "A"), {kNumStates, kNumStates}, "A"), n);
+  e.b = unflatten<InputMatrix>(grid_from_json(e, key(j, "B"), {kNumStates, kNumInputs}, "B"), n);
+  e.x_eq = unflatten<StateVectord>(grid_from_json(e, key(j, "x_eq"), {kNumStates}, "x_eq"), n);
+  e.u_eq = unflatten<InputVectord>(grid_from_json(e, key(j, "u_eq"), {kNumInputs}, "u_eq"), n);
+  const std::vector<double> mask = grid_from_json(e, key(j, "mask"), {}, "mask");
+  e.mask.resize(n);
+  for (size_t p = 0; p < n; ++p) e.mask[p] = mask[p] != 0.0 ? 1 : 0;
+  const json& jf = key(j, "fields");
+  if (!jf.is_array()) throw DataError("LPV export JSON: 'fields' must be an array");
+  for (const json& o : jf) {
+    LpvExportField f;
+    const json& name = key(o, "name");
+    if (!name.is_string()) throw DataError("LPV export JSON: a field's 'name' must be a string");
+    f.name = name.get<std::string>();
+    const std::string where = "fields." + f.name;
+    const json& shape = key(o, "shape");
+    if (!shape.is_array()) throw DataError(fmt::format("LPV export JSON: {}.shape must be an array", where));
+    for (const auto& s : shape) {
+      if (!s.is_number_integer() || s.get<int>() < 1) {
+        throw DataError(fmt::format("LPV export JSON: {}.shape must hold positive integers", where));
+      }
+      f.shape.push_back(s.get<int>());
+    }
+    f.per_point = key(o, "per_point").get<bool>();
+    f.logical = key(o, "logical").get<bool>();
+    f.unit = key(o, "unit").get<std::string>();
+    f.description = key(o, "description").get<std::string>();
+    if (f.per_point) {
+      f.data = grid_from_json(e, key(o, "data"), f.shape, where);
+    } else {
+      f.data.assign(f.element_count(), kNaN);
+      element_from_json(key(o, "data"), f.shape, f.data.data(), where);
+    }
+    e.fields.push_back(std::move(f));
+  }
+  try {
+    e.Validate();
+  } catch (const InputError& err) {
+    throw DataError(fmt::format("LPV export JSON: {}", err.what()));
+  }
+  return e;
+}
+
+// ------------------------------------------------------------------ builders
+
+LpvExport make_lpv_export(const GriddedLpvModel& model, std::string aircraft_name, const AeroOptions& aero) {
+  LpvExport e;
+  e.model = "jacobian-grid";
+  e.description =
+      "Gridded Jacobian LPV model: at every grid point the paper-mode trim (x_eq, u_eq) and "
+      "the exact linearisation A = df/dx, B = df/du there; xdot ~ xdot_eq + A (x - x_eq) + "
+      "B (u - u_eq). mask: the trim is acceptable (converged inside every limit).";
+  e.aircraft = std::move(aircraft_name);
+  e.aero = aero_name(aero);
+  e.alpha_rad = model.alpha_rad;
+  e.speed_m_s = model.speed_m_s;
+  e.altitude_m = model.altitude_m;
+  e.a = model.a;
+  e.b = model.b;
+  e.x_eq = model.x_eq;
+  e.u_eq = model.u_eq;
+  e.mask = model.acceptable;
+  const size_t n = e.size();
+  const size_t ixdot = add_field(e, "xdot_eq", {kNumStates}, true, "SI (state derivative units)",
+                                 "trim residual f(x_eq, u_eq), zero when the trim converged");
+  const size_t iconv = add_field(e, "converged", {}, true, "", "the trim converged (maybe outside limits)", true);
+  LpvExportField& xdot = e.fields[ixdot];
+  LpvExportField& conv = e.fields[iconv];
+  for (size_t p = 0; p < n && p < model.xdot_eq.size(); ++p) set_element(xdot, p, model.xdot_eq[p]);
+  for (size_t p = 0; p < n && p < model.converged.size(); ++p) set_scalar(conv, p, model.converged[p] ? 1.0 : 0.0);
+  e.Validate();
+  return e;
+}
+
+LpvExport make_lpv_export(const StateTransformationModel& model, const SchedulingGrid& grid,
+                          std::string aircraft_name, const AeroOptions& aero) {
+  grid.Validate("state transformation export grid");
+  LpvExport e;
+  e.model = "state";
+  e.description =
+      "State Transformation quasi-LPV model (eq. 7) evaluated on the grid: with z = [alpha, V, h], "
+      "w = [q, theta], trim functions w_eq(z), u_eq(z): z' = A12 (w - w_eq) + B1 (u - u_eq), "
+      "w' = A22 (w - w_eq) + B2 (u - u_eq). A, B are these blocks in full-state form "
+      "(z-columns of A zero): xdot = A (x - x_eq) + B (u - u_eq). a22_transformed, "
+      "b2_transformed are the eq. (7) matrices of eta_w = w - w_eq(z). mask: the trim at the "
+      "point is acceptable.";
+  e.aircraft = std::move(aircraft_name);
+  e.aero = aero_name(aero);
+  e.alpha_rad = grid.alpha_rad;
+  e.speed_m_s = grid.speed_m_s;
+  e.altitude_m = grid.altitude_m;
+  const size_t n = e.size();
+  e.a.assign(n, StateMatrix::Zero());
+  e.b.assign(n, InputMatrix::Zero());
+  e.x_eq.assign(n, StateVectord::Zero());
+  e.u_eq.assign(n, InputVectord::Zero());
+  e.mask.assign(n, 0);
+  const char* si = "SI";
+  const size_t ia12 = add_field(e, "a12", {3, 2}, true, si, "dz'/dw, rows [alpha, V, h], columns [q, theta]");
+  const size_t ia22 = add_field(e, "a22", {2, 2}, true, si, "dw'/dw, rows and columns [q, theta]");
+  const size_t ib1 = add_field(e, "b1", {3, 3}, true, si, "dz'/du, rows [alpha, V, h]");
+  const size_t ib2 = add_field(e, "b2", {2, 3}, true, si, "dw'/du, rows [q, theta]");
+  const size_t ia22t = add_field(e, "a22_transformed", {2, 2}, true, si, "A22 - dw_eq/dz A12 (eq. 7)");
+  const size_t ib2t = add_field(e, "b2_transformed", {2, 3}, true, si, "B2 - dw_eq/dz B1 (eq. 7)");
+  const size_t idwdz = add_field(e, "dw_dz", {2, 3}, true, si, "d w_eq / d z (eq. 32: [[0 0 0], [1 0 0]])");
+  const size_t idudz = add_field(e, "du_dz", {3, 3}, true, si, "d u_eq / d z (implicit-function theorem)");
+  const size_t iconv = add_field(e, "converged", {}, true, "", "the trim converged", true);
+  const size_t idvalid = add_field(e, "derivatives_valid", {}, true, "", "du_dz is valid", true);
+  const size_t ioutside = add_field(e, "outside_data_range", {}, true, "",
+                                       "the point was trimmed at the nearest point of the data range", true);
+  LpvExportField* a12 = &e.fields[ia12];
+  LpvExportField* a22 = &e.fields[ia22];
+  LpvExportField* b1 = &e.fields[ib1];
+  LpvExportField* b2 = &e.fields[ib2];
+  LpvExportField* a22t = &e.fields[ia22t];
+  LpvExportField* b2t = &e.fields[ib2t];
+  LpvExportField* dwdz = &e.fields[idwdz];
+  LpvExportField* dudz = &e.fields[idudz];
+  LpvExportField* conv = &e.fields[iconv];
+  LpvExportField* dvalid = &e.fields[idvalid];
+  LpvExportField* outside = &e.fields[ioutside];
+  for (size_t p = 0; p < n; ++p) {
+    const Eigen::Vector3d z = grid.point(p);
+    const StateTransformationMatrices m = model.matrices_at(z);
+    StateMatrix& a = e.a[p];
+    InputMatrix& b = e.b[p];
+    for (size_t i = 0; i < 3; ++i) {
+      for (size_t jw = 0; jw < 2; ++jw) a(kZRows[i], kWRows[jw]) = m.a12(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(jw));
+      b.row(kZRows[i]) = m.b1.row(static_cast<Eigen::Index>(i));
+    }
+    for (size_t i = 0; i < 2; ++i) {
+      for (size_t jw = 0; jw < 2; ++jw) a(kWRows[i], kWRows[jw]) = m.a22(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(jw));
+      b.row(kWRows[i]) = m.b2.row(static_cast<Eigen::Index>(i));
+    }
+    StateVectord x = StateVectord::Zero();
+    x(StateIndex::kAlpha) = z(0);
+    x(StateIndex::kSpeed) = z(1);
+    x(StateIndex::kAltitude) = z(2);
+    x(StateIndex::kPitchRate) = m.trim.w_eq(0);
+    x(StateIndex::kPitch) = m.trim.w_eq(1);
+    e.x_eq[p] = x;
+    e.u_eq[p] = m.trim.u_eq;
+    e.mask[p] = (m.trim.trim.acceptable && !m.outside_data_range) ? 1 : 0;
+    set_element(*a12, p, m.a12);
+    set_element(*a22, p, m.a22);
+    set_element(*b1, p, m.b1);
+    set_element(*b2, p, m.b2);
+    set_element(*a22t, p, Eigen::Matrix2d(m.a22_transformed()));
+    set_element(*b2t, p, Eigen::Matrix<double, 2, 3>(m.b2_transformed()));
+    set_element(*dwdz, p, m.trim.dw_dz);
+    set_element(*dudz, p, m.trim.du_dz);
+    set_scalar(*conv, p, m.trim.trim.converged ? 1.0 : 0.0);
+    set_scalar(*dvalid, p, m.trim.derivatives_valid ? 1.0 : 0.0);
+    set_scalar(*outside, p, m.outside_data_range ? 1.0 : 0.0);
+  }
+  e.Validate();
+  return e;
+}
+
+LpvExport make_lpv_export(const FunctionSubstitutionModel& model, const Aircraft* ac, const AeroOptions& aero) {
+  const FunctionDecomposition& d = model.decomposition();
+  LpvExport e;
+  e.model = "function";
+  e.description =
+      "Function Substitution quasi-LPV model about one trim point (x_eq, u_eq, the same at "
+      "every grid point): eta = x - x_eq, eta_u = u - u_eq, eta' = A(z) eta + B(z) eta_u with "
+      "A = [f_1, a_q, f_2, a_theta, f_3](z) (columns in state order) from the decomposition "
+      "F(eta_z) = f_1 eta_alpha + f_2 eta_V + f_3 eta_h (eq. 13/33, per grid point by LP). "
+      "mask: every LP of the point was solved. trim_acceptable (when present): the paper-mode "
+      "trim map on the same grid (where the model goes beyond acceptable trim).";
+  e.aircraft = ac ? ac->params.name : std::string();
+  e.aero = aero_name(aero);
+  e.alpha_rad = d.alpha_rad;
+  e.speed_m_s = d.speed_m_s;
+  e.altitude_m = d.altitude_m;
+  const size_t n = e.size();
+  const SchedulingGrid grid = d.grid();
+  e.a.resize(n);
+  e.b.resize(n);
+  e.x_eq.assign(n, model.x_eq());
+  e.u_eq.assign(n, model.u_eq());
+  e.mask.assign(n, 0);
+  const char* si_f = "SI (per rad, per m/s, per m of eta_z; rows in state-derivative units)";
+  const size_t i_f = add_field(e, "f", {kNumStates, 3}, true, si_f,
+                                 "decomposition coefficients f_ri, rows [alpha', q', V', theta', h'], "
+                                 "columns [alpha, V, h]");
+  const size_t iF = add_field(e, "F", {kNumStates}, true, "SI (state derivative units)",
+                                 "the decomposed function F(eta_z) at the point (eq. 12)");
+  const size_t ieps = add_field(e, "eps", {kNumStates}, true, "units of the LP (of F when normalized, else of f)",
+                                "LP slack per row");
+  const size_t ires = add_field(e, "equality_residual", {kNumStates}, true, "SI",
+                                   "|sum_i f_i eta_i - F| per row");
+  const size_t istatus = add_field(e, "lp_status", {kNumStates}, true, "",
+                                      "LpStatus per row: 0 Optimal, 1 Degenerate, 2 Infeasible, "
+                                      "3 Unbounded, 4 IterationLimit, 5 SolverError");
+  const size_t idegenerate = add_field(e, "degenerate", {}, true, "", "eta_z numerically zero (the trim point)", true);
+  const size_t iheld = add_field(e, "held_components", {}, true, "",
+                                    "bit i set: component i of eta_z numerically zero (f_i held at f_eq)");
+  const size_t iclamped = add_field(e, "clamped", {}, true, "", "z outside the decomposition grid", true);
+  LpvExportField* f = &e.fields[i_f];
+  LpvExportField* F = &e.fields[iF];
+  LpvExportField* eps = &e.fields[ieps];  // in the units of the LP (see `normalized`)
+  LpvExportField* res = &e.fields[ires];
+  LpvExportField* status = &e.fields[istatus];
+  LpvExportField* degenerate = &e.fields[idegenerate];
+  LpvExportField* held = &e.fields[iheld];
+  LpvExportField* clamped = &e.fields[iclamped];
+  for (size_t p = 0; p < n; ++p) {
+    const FunctionSubstitutionModel::Matrices m = model.matrices(grid.point(p));
+    e.a[p] = m.a;
+    e.b[p] = m.b;
+    bool all_solved = true;
+    StateVectord codes;
+    for (int r = 0; r < kNumStates; ++r) {
+      const LpStatus s = d.status[p][static_cast<size_t>(r)];
+      all_solved = all_solved && is_solution(s);
+      codes(r) = static_cast<double>(static_cast<int>(s));
+    }
+    e.mask[p] = all_solved ? 1 : 0;
+    set_element(*f, p, d.f[p]);
+    set_element(*F, p, d.value[p]);
+    set_element(*eps, p, d.eps[p]);
+    set_element(*res, p, d.equality_residual[p]);
+    set_element(*status, p, codes);
+    set_scalar(*degenerate, p, d.degenerate[p] ? 1.0 : 0.0);
+    set_scalar(*held, p, static_cast<double>(d.held_components[p]));
+    set_scalar(*clamped, p, m.clamped ? 1.0 : 0.0);
+  }
+  set_element(e.fields[add_field(e, "z_eq", {3}, false, "rad, m/s, m", "the trim point [alpha, V, h]")], 0, d.z_eq);
+  set_element(e.fields[add_field(e, "f_eq", {kNumStates, 3}, false, si_f, "reference coefficients dF_r/dz_i at z_eq")],
+              0, d.f_eq);
+  e.fields[add_field(e, "gamma", {}, false, "", "relative band Gamma of the LP")].data[0] = d.gamma;
+  set_element(e.fields[add_field(e, "scales", {3}, false, "rad, m/s, m",
+                                 "scales s of eta_z used by the LP (ones when not normalized)")],
+              0, d.scales);
+  e.fields[add_field(e, "normalized", {}, false, "",
+                     "the LPs were solved in eta_i / s_i (eps in the units of F); else raw units", true)]
+      .data[0] = d.normalized ? 1.0 : 0.0;
+  if (ac) {
+    TrimMapOptions o;
+    o.alpha_rad = d.alpha_rad;
+    o.speed_m_s = d.speed_m_s;
+    o.altitude_m = d.altitude_m;
+    try {
+      const TrimMapResult map = compute_trim_map(*ac, aero, o);
+      LpvExportField& ta = e.fields[add_field(e, "trim_acceptable", {}, true, "",
+                                              "the paper-mode trim at the point is acceptable (trim map)", true)];
+      // Both use the flat index alpha fastest, then speed, then altitude.
+      for (size_t p = 0; p < n; ++p) set_scalar(ta, p, map.points[p].acceptable ? 1.0 : 0.0);
+    } catch (const InputError& err) {
+      e.description += fmt::format(" (trim_acceptable not computed: {})", err.what());
+    }
+  }
+  e.Validate();
+  return e;
+}
+
+// ------------------------------------------------------------------ writing
+
+void write_lpv_csv(const LpvExport& e, std::ostream& out) {
+  e.Validate();
+  auto one_line = [](std::string s) {
+    for (char& c : s) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    return s;
+  };
+  out << "# aerolpv LPV export (docs/export.md), one row per grid point, alpha fastest\n";
+  out << "# model: " << e.model << "\n";
+  out << "# description: " << one_line(e.description) << "\n";
+  out << "# aircraft: " << one_line(e.aircraft) << "\n";
+  out << "# aero: " << e.aero << "\n";
+  out << "# states (SI):";
+  for (int i = 0; i < kNumStates; ++i) out << " " << kStateNames[static_cast<size_t>(i)] << " [" << kStateUnits[static_cast<size_t>(i)] << "]";
+  out << "\n# inputs (SI):";
+  for (int i = 0; i < kNumInputs; ++i) out << " " << kInputNames[static_cast<size_t>(i)] << " [" << kInputUnits[static_cast<size_t>(i)] << "]";
+  out << "\n# A_<row>_<col>, B_<row>_<col>: matrix entries; <field>_<r>_<c>: field entries (0-based)\n";
+  for (const auto& f : e.fields) {
+    out << "# field " << f.name << " (" << shape_text(f.shape) << (f.per_point ? ", per point" : ", constant")
+        << (f.unit.empty() ? "" : ", " + f.unit) << "): " << one_line(f.description);
+    if (!f.per_point) {
+      out << " = [";
+      for (size_t i = 0; i < f.data.size(); ++i) out << (i ? " " : "") << csv_number(f.data[i]);
+      out << "] (column-major)";
+    }
+    out << "\n";
+  }
+  // Header.
+  std::vector<std::string> cols = {"i_alpha", "i_speed", "i_altitude", "alpha_deg", "speed_m_s", "altitude_m", "mask"};
+  for (auto s : kStateNames) cols.push_back("x_eq_" + std::string(s));
+  for (auto s : kInputNames) cols.push_back("u_eq_" + std::string(s));
+  for (auto r : kStateNames) {
+    for (auto c : kStateNames) cols.push_back(fmt::format("A_{}_{}", r, c));
+  }
+  for (auto r : kStateNames) {
+    for (auto c : kInputNames) cols.push_back(fmt::format("B_{}_{}", r, c));
+  }
+  for (const auto& f : e.fields) {
+    if (!f.per_point) continue;
+    if (f.shape.empty()) {
+      cols.push_back(f.name);
+    } else if (f.shape.size() == 1) {
+      for (int i = 0; i < f.shape[0]; ++i) cols.push_back(fmt::format("{}_{}", f.name, i));
+    } else {
+      for (int r = 0; r < f.shape[0]; ++r) {
+        for (int c = 0; c < f.shape[1]; ++c) cols.push_back(fmt::format("{}_{}_{}", f.name, r, c));
+      }
+    }
+  }
+  for (size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << "\n";
+  for (size_t k = 0; k < e.altitude_m.size(); ++k) {
+    for (size_t j = 0; j < e.speed_m_s.size(); ++j) {
+      for (size_t i = 0; i < e.alpha_rad.size(); ++i) {
+        const size_t p = e.index(i, j, k);
+        out << i << "," << j << "," << k << "," << csv_number(e.alpha_rad[i] * kRadToDeg) << ","
+            << csv_number(e.speed_m_s[j]) << "," << csv_number(e.altitude_m[k]) << "," << int(e.mask[p]);
+        for (int s = 0; s < kNumStates; ++s) out << "," << csv_number(e.x_eq[p](s));
+        for (int s = 0; s < kNumInputs; ++s) out << "," << csv_number(e.u_eq[p](s));
+        for (int r = 0; r < kNumStates; ++r) {
+          for (int c = 0; c < kNumStates; ++c) out << "," << csv_number(e.a[p](r, c));
+        }
+        for (int r = 0; r < kNumStates; ++r) {
+          for (int c = 0; c < kNumInputs; ++c) out << "," << csv_number(e.b[p](r, c));
+        }
+        for (const auto& f : e.fields) {
+          if (!f.per_point) continue;
+          const size_t ne = f.element_count();
+          const double* d = f.data.data() + ne * p;
+          if (f.shape.size() == 2) {
+            for (int r = 0; r < f.shape[0]; ++r) {
+              for (int c = 0; c < f.shape[1]; ++c) out << "," << csv_number(d[r + f.shape[0] * c]);
+            }
+          } else {
+            for (size_t x = 0; x < ne; ++x) out << "," << (f.logical ? std::to_string(d[x] != 0.0 ? 1 : 0) : csv_number(d[x]));
+          }
+        }
+        out << "\n";
+      }
+    }
+  }
+}
+
+std::string LpvExportSummary::BriefReport() const {
+  return fmt::format("exported {} model ({} points, {} usable) as {} to {} ({} bytes, built in {:.3f} s, written in {:.3f} s)",
+                     model, points, usable, format, path.string(), bytes, build_time_s, write_time_s);
+}
+
+json LpvExportSummary::to_json() const {
+  return {{"model", model},   {"format", format}, {"path", path.string()},          {"points", points},
+          {"usable", usable}, {"bytes", bytes},   {"build_time_s", build_time_s}, {"write_time_s", write_time_s}};
+}
+
+LpvExportSummary write_lpv_export(const LpvExport& data, LpvExportFormat format, const fs::path& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  data.Validate();
+  switch (format) {
+    case LpvExportFormat::kMat5:
+      write_lpv_mat(data, path, MatVersion::kV5);
+      break;
+    case LpvExportFormat::kMat73:
+      write_lpv_mat(data, path, MatVersion::kV73);
+      break;
+    case LpvExportFormat::kJson: {
+      if (data.size() > kMaxJsonExportPoints) {
+        throw InputError(fmt::format("a JSON export of {} grid points is too large (at most {}); use mat or csv",
+                                     data.size(), kMaxJsonExportPoints));
+      }
+      write_file_atomically(path, data.to_json().dump(1) + "\n");
+      break;
+    }
+    case LpvExportFormat::kCsv: {
+      AtomicFile file(path);
+      write_lpv_csv(data, file.stream());
+      file.commit();
+      break;
+    }
+  }
+  LpvExportSummary s;
+  s.model = data.model;
+  s.format = std::string(to_string(format));
+  s.path = path;
+  s.points = data.size();
+  s.usable = data.num_usable();
+  std::error_code ec;
+  s.bytes = fs::file_size(path, ec);
+  if (ec) s.bytes = 0;
+  s.write_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+LpvExportSummary export_lpv_model(const GriddedLpvModel& model, LpvExportFormat format, const fs::path& path) {
+  return write_lpv_export(make_lpv_export(model), format, path);
+}
+
+LpvExportSummary export_lpv_model(const StateTransformationModel& model, const SchedulingGrid& grid,
+                                  LpvExportFormat format, const fs::path& path) {
+  return write_lpv_export(make_lpv_export(model, grid), format, path);
+}
+
+LpvExportSummary export_lpv_model(const FunctionSubstitutionModel& model, LpvExportFormat format,
+                                  const fs::path& path) {
+  return write_lpv_export(make_lpv_export(model), format, path);
+}
+
+LpvExport build_lpv_export(std::string_view model_name, std::shared_ptr<const Aircraft> aircraft,
+                           const AeroOptions& aero, const ModelFactoryOptions& options) {
+  bool known = false;
+  for (auto n : kExportModelNames) known = known || n == model_name;
+  if (!known) {
+    throw InputError(fmt::format("cannot export model '{}': allowed models are jacobian-grid, state, function",
+                                 model_name));
+  }
+  if (!aircraft) throw InputError("build_lpv_export: the aircraft is null");
+  options.Validate();
+  const std::string name = aircraft->params.name;
+  if (model_name == "jacobian-grid") {
+    return make_lpv_export(build_gridded_lpv_model(*aircraft, aero, options.jacobian_grid), name, aero);
+  }
+  if (model_name == "state") {
+    StateTransformationOptions o;
+    o.retrim.policy = TrimFailurePolicy::kContinue;  // evaluate every point; the mask says which trimmed
+    o.retrim.criterion = options.trim_failure_criterion;
+    o.retrim.trim = options.jacobian_grid.trim;
+    const StateTransformationModel model(aircraft, aero, o);
+    const SchedulingGrid grid{options.jacobian_grid.alpha_rad, options.jacobian_grid.speed_m_s,
+                              options.jacobian_grid.altitude_m};
+    return make_lpv_export(model, grid, name, aero);
+  }
+  FunctionSubstitutionOptions o;
+  o.trim_alpha_rad = options.trim_alpha_rad;
+  o.trim_speed_m_s = options.trim_speed_m_s;
+  o.trim_altitude_m = options.trim_altitude_m;
+  o.decomposition = options.function_grid;
+  o.decomposition.gamma = options.gamma;
+  o.decomposition.method = options.decomposition_method;
+  o.decomposition.lambda = options.lambda;
+  const FunctionSubstitutionModel model(aircraft, aero, o);
+  return make_lpv_export(model, aircraft.get(), aero);
+}
+
+LpvExportSummary export_model(std::string_view model_name, std::shared_ptr<const Aircraft> aircraft,
+                              const AeroOptions& aero, const ModelFactoryOptions& options,
+                              LpvExportFormat format, const fs::path& path) {
+  check_writable(path);
+  const auto t0 = std::chrono::steady_clock::now();
+  const LpvExport data = build_lpv_export(model_name, std::move(aircraft), aero, options);
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  LpvExportSummary s = write_lpv_export(data, format, path);
+  s.build_time_s = build;
+  return s;
+}
+
+}  // namespace aerolpv

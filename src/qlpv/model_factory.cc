@@ -1,0 +1,80 @@
+#include "aerolpv/qlpv/model_factory.h"
+
+#include <fmt/format.h>
+
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/validate.h"
+#include "aerolpv/model/nonlinear_model.h"
+#include "aerolpv/qlpv/function_substitution_model.h"
+#include "aerolpv/qlpv/jacobian_grid_model.h"
+#include "aerolpv/qlpv/jacobian_model.h"
+#include "aerolpv/qlpv/qlpv_form_model.h"
+#include "aerolpv/qlpv/state_transformation_model.h"
+
+namespace aerolpv {
+
+void ModelFactoryOptions::Validate() const {
+  require_finite("ModelFactoryOptions.trim_alpha_rad", trim_alpha_rad);
+  require_finite("ModelFactoryOptions.trim_speed_m_s", trim_speed_m_s);
+  require_finite("ModelFactoryOptions.trim_altitude_m", trim_altitude_m);
+  if (!std::isfinite(gamma) || gamma < 0.0) {
+    throw InputError(fmt::format("ModelFactoryOptions.gamma = {} must be a finite number >= 0", gamma));
+  }
+  if (!std::isfinite(lambda) || lambda < 0.0) {
+    throw InputError(fmt::format("ModelFactoryOptions.lambda = {} must be a finite number >= 0", lambda));
+  }
+}
+
+std::unique_ptr<DynamicModel> make_model(std::string_view name, std::shared_ptr<const Aircraft> aircraft,
+                                         const AeroOptions& aero, const ModelFactoryOptions& options) {
+  bool known = false;
+  for (std::string_view n : kModelNames) known = known || n == name;
+  if (!known) {
+    std::string allowed;
+    for (std::string_view n : kModelNames) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+    throw InputError(fmt::format("unknown model '{}': allowed models are {}", name, allowed));
+  }
+  if (!aircraft) throw InputError("make_model: the aircraft is null");
+  options.Validate();
+
+  RetrimOptions retrim;
+  retrim.policy = options.trim_failure_policy;
+  retrim.criterion = options.trim_failure_criterion;
+
+  if (name == "nonlinear") return std::make_unique<NonlinearModel>(std::move(aircraft), aero);
+  if (name == "qlpv-form") {
+    // Level-flight expansion point: theta_eq = alpha_eq, q_eq = 0.
+    return std::make_unique<QlpvFormModel>(std::move(aircraft), aero, options.trim_alpha_rad, 0.0);
+  }
+  if (name == "jacobian") {
+    JacobianModelOptions o;
+    o.retrim = retrim;
+    return std::make_unique<JacobianModel>(std::move(aircraft), aero, o);
+  }
+  if (name == "jacobian-grid") {
+    JacobianGridModelOptions o;
+    o.grid = options.jacobian_grid;
+    if (options.insert_trim_point && !o.grid.insert_point) {
+      o.grid.insert_point = Eigen::Vector3d(options.trim_alpha_rad, options.trim_speed_m_s, options.trim_altitude_m);
+    }
+    o.policy = retrim.policy;
+    o.criterion = options.grid_failure_criterion;
+    return std::make_unique<JacobianGridModel>(std::move(aircraft), aero, o);
+  }
+  if (name == "state") {
+    StateTransformationOptions o;
+    o.retrim = retrim;
+    return std::make_unique<StateTransformationModel>(std::move(aircraft), aero, o);
+  }
+  FunctionSubstitutionOptions o;
+  o.trim_alpha_rad = options.trim_alpha_rad;
+  o.trim_speed_m_s = options.trim_speed_m_s;
+  o.trim_altitude_m = options.trim_altitude_m;
+  o.decomposition = options.function_grid;
+  o.decomposition.gamma = options.gamma;
+  o.decomposition.method = options.decomposition_method;
+  o.decomposition.lambda = options.lambda;
+  return std::make_unique<FunctionSubstitutionModel>(std::move(aircraft), aero, o);
+}
+
+}  // namespace aerolpv

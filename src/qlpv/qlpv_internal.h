@@ -1,0 +1,63 @@
+// Internal to src/qlpv: small helpers shared by the quasi-LPV models
+// (scheduling/non-scheduling splits, diagnostics, JSON numbers).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/model/dynamic_model.h"
+#include "aerolpv/model/state.h"
+#include "aerolpv/tables/table.h"
+
+namespace aerolpv::qlpv_internal {
+
+/// z = [alpha, V, h] of a state.
+inline Eigen::Vector3d scheduling_of(const StateVectord& x) {
+  return {x(StateIndex::kAlpha), x(StateIndex::kSpeed), x(StateIndex::kAltitude)};
+}
+
+/// w = [q, theta] of a state.
+inline Eigen::Vector2d non_scheduling_of(const StateVectord& x) {
+  return {x(StateIndex::kPitchRate), x(StateIndex::kPitch)};
+}
+
+/// The state with scheduling part z and non-scheduling part w.
+inline StateVectord state_of(const Eigen::Vector3d& z, const Eigen::Vector2d& w) {
+  StateVectord x;
+  x(StateIndex::kAlpha) = z(0);
+  x(StateIndex::kSpeed) = z(1);
+  x(StateIndex::kAltitude) = z(2);
+  x(StateIndex::kPitchRate) = w(0);
+  x(StateIndex::kPitch) = w(1);
+  return x;
+}
+
+/// Adds the clamped lookups of `counter` to `diag`.
+inline void record_clamps(const LookupCounter& counter, EvalDiagnostics& diag) {
+  if (counter.clamped <= 0) return;
+  if (diag.clamped_lookups == 0) diag.first_clamped_table = counter.first_table;
+  diag.clamped_lookups += counter.clamped;
+}
+
+/// Records one clamped lookup named `table` in `diag`.
+inline void record_clamp(const std::string& table, EvalDiagnostics& diag) {
+  if (diag.clamped_lookups == 0) diag.first_clamped_table = table;
+  ++diag.clamped_lookups;
+}
+
+/// A JSON number, or null if not finite.
+inline nlohmann::json json_number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+/// Replaces non-finite entries by zero (a model must return a finite xdot).
+inline void make_finite(StateVectord& xdot) {
+  for (int i = 0; i < kNumStates; ++i) {
+    if (!std::isfinite(xdot(i))) xdot(i) = 0.0;
+  }
+}
+
+}  // namespace aerolpv::qlpv_internal

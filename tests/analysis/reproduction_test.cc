@@ -1,0 +1,237 @@
+/// @file
+/// The reproduction library (analysis/reproduction.h, model_comparison.h,
+/// paper_data.h, reproduction_report.h): the paper data is read from the data
+/// directory, runs are compared on one grid, a failing experiment is reported
+/// while the rest runs, and the results are deterministic.
+
+#include "aerolpv/analysis/reproduction.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "aerolpv/analysis/model_comparison.h"
+#include "aerolpv/analysis/paper_data.h"
+#include "aerolpv/analysis/reproduction_report.h"
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/sim/signals.h"
+#include "test_utilities/b747.h"
+
+namespace aerolpv {
+namespace {
+
+namespace fs = std::filesystem;
+using units::kDegToRad;
+
+const PaperData& paper() {
+  static const PaperData p = load_paper_data(fs::path(AEROLPV_TEST_DATA_DIR) / "paper");
+  return p;
+}
+
+fs::path scratch(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("aerolpv_repro_test_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool has_nan_text(const std::string& s) {
+  return std::regex_search(s, std::regex(R"((^|[^A-Za-z])(nan|NaN|NAN|inf|Inf)([^A-Za-z]|$))"));
+}
+
+TEST(PaperData, ReadsTheTablesAndExperimentsFromTheDataDir) {
+  const PaperData& p = paper();
+  EXPECT_EQ(p.table3.size(), 15u);
+  EXPECT_EQ(p.deflections.size(), 4u);
+  EXPECT_EQ(p.function_trim_points.size(), 3u);
+  EXPECT_EQ(p.claims.size(), 5u);
+  EXPECT_DOUBLE_EQ(p.duration_s, 60.0);
+  EXPECT_DOUBLE_EQ(p.trim_point.alpha_deg, 2.29);
+  const PaperTable3Row* r = p.table3_row("state", "1");
+  ASSERT_NE(r, nullptr);
+  EXPECT_FALSE(r->j[0].has_value());  // lost in the paper's text
+  ASSERT_TRUE(r->sum.has_value());
+  EXPECT_DOUBLE_EQ(*r->sum, 2.6641e-05);
+  EXPECT_EQ(p.deflection("strong").inputs.front(), "stabilizer=pulses:2-10:+5,20-28:-5");
+  EXPECT_THROW(p.deflection("9"), InputError);
+  EXPECT_EQ(p.table3_row("nonsense", "1"), nullptr);
+}
+
+TEST(PaperData, MalformedFilesAreDataErrorsNamingTheFile) {
+  const fs::path d = scratch("paper");
+  fs::copy_file(fs::path(AEROLPV_TEST_DATA_DIR) / "paper" / "marcos_balas_2001_experiments.json",
+                d / "marcos_balas_2001_experiments.json");
+  {
+    std::ofstream out(d / "marcos_balas_2001_table3.csv");
+    out << "model,deflection,J1,J2,J3,J4,J5,sum\nstate,1,,1e-8,2e-9,x,1e-6,2e-5\n";
+  }
+  try {
+    load_paper_data(d);
+    FAIL() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("marcos_balas_2001_table3.csv:2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_paper_data(d / "missing"), DataError);
+  fs::remove_all(d);
+}
+
+TEST(ModelComparison, StateAndJacobianAgreeAndTheReferenceHasNoIndex) {
+  ComparisonOptions o;
+  o.models = {"nonlinear", "state", "jacobian"};
+  o.input_specs = {"elevator=step:2:-0.5"};
+  o.signals = parse_input_specs(o.input_specs, ".");
+  o.sim.duration_s = 20.0;
+  const ComparisonResult r = compare_models(test::b747(), AeroOptions{}, o);
+  ASSERT_EQ(r.rows.size(), 3u);
+  EXPECT_TRUE(r.all_completed());
+  EXPECT_FALSE(r.rows[0].comparison.index.has_value());
+  ASSERT_TRUE(r.rows[1].comparison.index.has_value());
+  ASSERT_TRUE(r.rows[2].comparison.index.has_value());
+  const double js = r.rows[1].comparison.index->sum, jj = r.rows[2].comparison.index->sum;
+  EXPECT_GT(js, 0.0);
+  EXPECT_NEAR(js, jj, 0.05 * js);  // the two are equal in exact arithmetic
+  EXPECT_EQ(r.rows[1].comparison.index->samples, 201);
+  EXPECT_NE(r.Table().find("state"), std::string::npos);
+  EXPECT_FALSE(has_nan_text(r.to_json().dump()));
+  o.models = {"nonlinear", "no-such-model"};
+  EXPECT_THROW(compare_models(test::b747(), AeroOptions{}, o), InputError);
+}
+
+TEST(ModelComparison, RunsThatFailOrStopAreResults) {
+  const InputSignals strong = parse_input_specs(paper().deflection("strong").inputs, ".");
+  const TrimResult trim = trim_level_flight(*test::b747(), AeroOptions{}, 2.29 * kDegToRad, 203.0, 7000.0);
+  SimulationOptions sim;
+  sim.duration_s = 30.0;
+  const StateVectord x0 = trim.state.to_vector();
+  const InputVectord u0 = trim.controls.to_vector();
+  ModelFactoryOptions f;
+  f.trim_failure_policy = TrimFailurePolicy::kStop;
+  const ModelRun ref = run_model("nonlinear", "nonlinear", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
+  const ModelRun stopped = run_model("state", "state", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
+  const ModelRun broken = run_model("bogus", "bogus", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
+  ASSERT_TRUE(ref.completed());
+  EXPECT_EQ(stopped.status, "stopped_by_model");
+  EXPECT_NE(stopped.message.find("trim failed"), std::string::npos) << stopped.message;
+  EXPECT_EQ(broken.status, std::string(kBuildFailed));
+  EXPECT_NE(broken.message.find("unknown model"), std::string::npos) << broken.message;
+  const RunComparison c = compare_runs(ref, stopped);
+  ASSERT_TRUE(c.index.has_value()) << c.message;
+  EXPECT_LT(c.index->coverage, 1.0);
+  EXPECT_GT(c.index->coverage, 0.0);
+  const RunComparison none = compare_runs(ref, broken);
+  EXPECT_FALSE(none.index.has_value());
+  EXPECT_NE(none.message.find("unknown model"), std::string::npos);
+  EXPECT_TRUE(none.to_json()["sum"].is_null());
+}
+
+TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
+  ReproductionOptions o;
+  o.models = {"state", "no-such-model", "function"};
+  o.trim_failure_policy = TrimFailurePolicy::kStop;
+  o.experiments = {"fig3", "fig5", "table3"};
+  const ReproductionResult r = run_reproduction(test::b747(), AeroOptions{}, paper(), o);
+  ASSERT_EQ(r.table3.size(), 9u);
+  for (const ErrorTableRow& row : r.table3) {
+    if (row.model_label == "no-such-model") {
+      EXPECT_EQ(row.status, std::string(kBuildFailed));
+      EXPECT_FALSE(row.comparison.index.has_value());
+      EXPECT_NE(row.message.find("unknown model"), std::string::npos) << row.message;
+      ASSERT_TRUE(row.paper.has_value());  // the slot still compares with the paper's Jacobian row
+      EXPECT_EQ(row.paper_model, "jacobian");
+    } else if (row.model_label == "state") {
+      EXPECT_EQ(row.status, "stopped_by_model");  // leaves the acceptable trim map within seconds
+      ASSERT_TRUE(row.comparison.index.has_value());
+      EXPECT_LT(row.comparison.index->coverage, 1.0);
+    } else {
+      EXPECT_EQ(row.model_label, "function");
+      EXPECT_EQ(row.status, "completed");
+      ASSERT_TRUE(row.comparison.index.has_value());
+      EXPECT_EQ(row.comparison.index->coverage, 1.0);
+      EXPECT_GT(row.comparison.index->sum, 0.0);
+    }
+  }
+  std::map<std::string, ExperimentStatus> status;
+  for (const ExperimentRecord& e : r.experiments) status[e.id] = e.status;
+  EXPECT_EQ(status["fig3"], ExperimentStatus::kPartial);
+  EXPECT_EQ(status["fig5"], ExperimentStatus::kFailed);
+  EXPECT_EQ(status["table3"], ExperimentStatus::kPartial);
+  EXPECT_EQ(status["fig1"], ExperimentStatus::kSkipped);
+  EXPECT_EQ(status["table4"], ExperimentStatus::kSkipped);
+  ASSERT_EQ(r.claims.size(), 5u);
+  for (const ClaimVerdict& c : r.claims) {
+    EXPECT_FALSE(c.verdict.empty());
+    EXPECT_FALSE(c.reason.empty()) << c.id;
+  }
+  const std::string json = r.results_json().dump();
+  EXPECT_FALSE(has_nan_text(json));
+
+  const fs::path dir = scratch("failing");
+  write_reproduction_data(r, *test::b747(), dir);
+  ReportOptions ro;
+  ro.figures_note = "plotting skipped in this test";
+  write_reproduction_report(r, ro, dir);
+  const std::string md = slurp(dir / "report.md");
+  EXPECT_NE(md.find("no-such-model"), std::string::npos);
+  EXPECT_NE(md.find("build_failed"), std::string::npos);
+  EXPECT_NE(md.find("stopped_by_model"), std::string::npos);
+  EXPECT_NE(md.find("figure not drawn"), std::string::npos);
+  EXPECT_FALSE(has_nan_text(md));
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_TRUE(fs::exists(dir / "tables" / "table3.csv"));
+  EXPECT_TRUE(fs::exists(dir / "data" / "state_defl1.csv"));
+  EXPECT_FALSE(fs::exists(dir / "data" / "no-such-model_defl1.csv"));  // nothing simulated, no CSV
+  fs::remove_all(dir);
+}
+
+TEST(Reproduction, ResultsAreIdenticalForAnyThreadCount) {
+  ReproductionOptions o;
+  o.experiments = {"fig2", "fig4", "fig6"};
+  o.map_alpha_rad = {};
+  for (double a = -1.0; a <= 6.0 + 1e-9; a += 0.5) o.map_alpha_rad.push_back(a * kDegToRad);
+  o.map_speed_m_s = {150, 175, 200, 225, 250};
+  o.threads = 1;
+  const ReproductionResult a = run_reproduction(test::b747(), AeroOptions{}, paper(), o);
+  o.threads = 2;
+  const ReproductionResult b = run_reproduction(test::b747(), AeroOptions{}, paper(), o);
+  EXPECT_EQ(a.results_json().dump(), b.results_json().dump());
+  // The strong doublet pushes both re-trimming models out of the acceptable map.
+  bool checked = false;
+  for (const ClaimVerdict& c : a.claims) {
+    if (c.id != "strong_only_function") continue;
+    checked = true;
+    EXPECT_EQ(c.verdict, "not evaluated");  // fig8 was not selected
+  }
+  EXPECT_TRUE(checked);
+  const ReproductionRun* s = a.run("state/strong");
+  ASSERT_NE(s, nullptr);
+  EXPECT_GT(s->run.result.summary.trim_failures, 0);
+  EXPECT_TRUE(a.fig2.computed);
+  EXPECT_GT(a.fig2.map.acceptable, 0u);
+}
+
+TEST(Reproduction, InvalidOptionsThrowInputError) {
+  ReproductionOptions unknown_id;
+  unknown_id.experiments = {"fig9"};
+  EXPECT_THROW(run_reproduction(test::b747(), AeroOptions{}, paper(), unknown_id), InputError);
+  ReproductionOptions bad_rate;
+  bad_rate.output_rate_hz = 0.0;
+  EXPECT_THROW(run_reproduction(test::b747(), AeroOptions{}, paper(), bad_rate), InputError);
+  const ReproductionOptions defaults;
+  EXPECT_THROW(run_reproduction(nullptr, AeroOptions{}, paper(), defaults), InputError);
+}
+
+}  // namespace
+}  // namespace aerolpv

@@ -1,0 +1,199 @@
+/// @file
+/// `aerolpv reproduce` and `aerolpv compare` run as a user would: the whole
+/// paper into a temporary directory (all eight figures, both tables, the
+/// report in Markdown and HTML, results.json), a second run giving a
+/// byte-identical results.json, and bad input exiting with code 2.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+fs::path scratch_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("aerolpv_reproduce_cli_test_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliRun run(const std::string& args) {
+  const fs::path out = scratch_dir() / "stdout.txt", err = scratch_dir() / "stderr.txt";
+  const std::string cmd = std::string(AEROLPV_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+bool has_nan_text(const std::string& s) {
+  return std::regex_search(s, std::regex(R"((^|[^A-Za-z])(nan|NaN|NAN|inf|Inf)([^A-Za-z]|$))"));
+}
+
+/// One full reproduction (with figures) shared by the tests below.
+const fs::path& full_run_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch_dir() / "paper";
+    const CliRun r = run("reproduce --out " + d.string());
+    EXPECT_EQ(r.code, 0) << r.err << r.out;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(ReproduceCli, WritesEveryFigureTableAndReport) {
+  const fs::path& d = full_run_dir();
+  for (const char* f : {"report.md", "report.html", "results.json", "timing.json", "tables/table3.md",
+                        "tables/table3.csv", "tables/table4.md", "tables/table4.csv", "tables/claims.md",
+                        "figures/figures.json", "data/nonlinear_defl1.csv", "data/trim_map_7000m.csv"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  }
+  const nlohmann::json j = nlohmann::json::parse(slurp(d / "results.json"));
+  ASSERT_EQ(j["figures"].size(), 8u);
+  const std::string md = slurp(d / "report.md");
+  const std::string html = slurp(d / "report.html");
+  for (const auto& f : j["figures"]) {
+    const std::string file = f["file"].get<std::string>();
+    ASSERT_TRUE(fs::exists(d / file)) << file;
+    EXPECT_GT(fs::file_size(d / file), 10000u) << file;
+    EXPECT_EQ(slurp(d / file).substr(1, 3), "PNG") << file;
+    EXPECT_NE(md.find("](" + file + ")"), std::string::npos) << file;
+    EXPECT_NE(html.find("src=\"" + file + "\""), std::string::npos) << file;
+  }
+  // Every experiment and claim is there with a status / verdict.
+  ASSERT_EQ(j["experiments"].size(), 10u);
+  for (const auto& e : j["experiments"]) {
+    const std::string s = e["status"].get<std::string>();
+    EXPECT_TRUE(s == "ok" || s == "partial" || s == "failed") << e.dump();
+  }
+  const std::set<std::string> verdicts = {"holds", "partly holds", "does not hold", "not evaluated"};
+  ASSERT_EQ(j["claims"].size(), 5u);
+  for (const auto& c : j["claims"]) EXPECT_TRUE(verdicts.count(c["verdict"].get<std::string>())) << c.dump();
+  EXPECT_EQ(j["table3"].size(), 9u);
+  EXPECT_EQ(j["table4"].size(), 9u);
+  // Our values beside the paper's.
+  for (const auto& row : j["table3"]) {
+    EXPECT_FALSE(row["paper"].is_null()) << row.dump();
+    EXPECT_TRUE(row["ours"]["sum"].is_number()) << row.dump();
+  }
+  EXPECT_NE(md.find("## Table 3"), std::string::npos);
+  EXPECT_NE(md.find("## Claims"), std::string::npos);
+  EXPECT_NE(md.find("2.6641e-05"), std::string::npos);  // a paper value, read from data/paper
+  EXPECT_NE(html.find("id=\"image-check\""), std::string::npos);
+  EXPECT_FALSE(has_nan_text(md));
+  EXPECT_FALSE(has_nan_text(slurp(d / "results.json")));
+  EXPECT_FALSE(has_nan_text(slurp(d / "tables/table3.csv")));
+  // Timing only in timing.json.
+  const nlohmann::json t = nlohmann::json::parse(slurp(d / "timing.json"));
+  EXPECT_GT(t["total_s"].get<double>(), 0.0);
+  EXPECT_EQ(slurp(d / "results.json").find("wall_time"), std::string::npos);
+  EXPECT_EQ(slurp(d / "results.json").find("_time_s\": 0."), std::string::npos);
+  // No temporary files left behind.
+  for (const auto& e : fs::recursive_directory_iterator(d)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST(ReproduceCli, TwoRunsGiveIdenticalResults) {
+  const fs::path& a = full_run_dir();
+  const fs::path b = scratch_dir() / "again";
+  const CliRun r = run("reproduce --no-figures --threads 1 --out " + b.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(a / "results.json"), slurp(b / "results.json"));
+  EXPECT_EQ(slurp(a / "tables/table3.csv"), slurp(b / "tables/table3.csv"));
+  EXPECT_EQ(slurp(a / "tables/table4.md"), slurp(b / "tables/table4.md"));
+  EXPECT_EQ(slurp(a / "tables/claims.md"), slurp(b / "tables/claims.md"));
+  EXPECT_EQ(slurp(a / "data/state_strong.csv"), slurp(b / "data/state_strong.csv"));
+  // --json: one line with the statuses and verdicts.
+  const size_t line = r.out.rfind("\n{");
+  ASSERT_NE(line, std::string::npos) << r.out;
+  const std::string last = r.out.substr(line + 1);
+  const nlohmann::json j = nlohmann::json::parse(last);
+  EXPECT_EQ(j["claims"].size(), 5u);
+  EXPECT_EQ(j["experiments"].size(), 10u);
+  EXPECT_NE(slurp(b / "report.md").find("plotting skipped"), std::string::npos);
+}
+
+TEST(ReproduceCli, AFailingModelIsReportedAndTheRestRuns) {
+  const fs::path d = scratch_dir() / "failing";
+  const CliRun r = run("reproduce --no-figures --models state,jacobian,nosuch --on-trim-failure stop "
+                       "--experiments fig4,fig6,fig8 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(d / "results.json"));
+  std::map<std::string, std::string> status;
+  for (const auto& e : j["experiments"]) status[e["id"].get<std::string>()] = e["status"].get<std::string>();
+  EXPECT_EQ(status["fig8"], "failed");
+  EXPECT_EQ(status["fig4"], "partial");  // stopped when it left the trim map
+  EXPECT_EQ(status["fig6"], "partial");
+  EXPECT_EQ(status["table3"], "skipped");
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("unknown model 'nosuch'"), std::string::npos);
+  EXPECT_NE(md.find("coverage"), std::string::npos);
+}
+
+TEST(ReproduceCli, BadInputExitsWithCode2AndWritesNothing) {
+  EXPECT_EQ(run("reproduce").code, 2);  // --out missing
+  const fs::path d = scratch_dir() / "bad";
+  CliRun r = run("reproduce --experiments fig9 --out " + d.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("fig9"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "results.json"));
+  r = run("reproduce --rate -1 --out " + d.string());
+  EXPECT_EQ(r.code, 2);
+  r = run("reproduce --out /proc/aerolpv_no_such_dir/x");
+  EXPECT_EQ(r.code, 2) << r.err;
+  r = run("reproduce --paper-dir /nonexistent --out " + d.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("marcos_balas_2001"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "results.json"));
+}
+
+TEST(CompareCli, PrintsTheErrorIndexOfEachModel) {
+  CliRun r = run("compare --models nonlinear,jacobian,state --alpha 2.29 --speed 203 --altitude 7000 "
+                 "--input elevator=step:2:-0.5 --duration 30 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_TRUE(j["runs"][0]["error_index"].is_null());
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_EQ(j["runs"][k]["status"], "completed");
+    EXPECT_GT(j["runs"][k]["error_index"]["sum"].get<double>(), 0.0);
+    EXPECT_EQ(j["runs"][k]["error_index"]["coverage"].get<double>(), 1.0);
+    EXPECT_EQ(j["runs"][k]["error_index"]["samples"].get<int>(), 301);
+  }
+  r = run("compare --models nonlinear,state --input stabilizer=pulses:2-10:+5,20-28:-5 --on-trim-failure stop");
+  EXPECT_EQ(r.code, 1) << r.err;  // a run stopped early
+  EXPECT_NE(r.out.find("stopped_by_model"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("trim failed at t ="), std::string::npos) << r.out;
+  EXPECT_FALSE(has_nan_text(r.out));
+  EXPECT_EQ(run("compare --models nonlinear,bogus").code, 2);
+  EXPECT_EQ(run("compare --models nonlinear,state --rate 0").code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,64 @@
+# libFuzzer targets for every parser of outside input (docs/reliability.md).
+# Used when the top level is configured with -DAEROLPV_FUZZ=ON and clang:
+#
+#   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DAEROLPV_FUZZ=ON -DAEROLPV_SANITIZE=ON
+#
+# The parser sources are compiled a second time, into a small library with
+# coverage instrumentation (-fsanitize=fuzzer-no-link), so that the main
+# library and the tests stay uninstrumented. AddressSanitizer and
+# UndefinedBehaviorSanitizer come from AEROLPV_SANITIZE or, without it, are
+# added here. Each target fuzz_<name> has a seed corpus in corpus/<name>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "AEROLPV_FUZZ=ON needs clang (libFuzzer); configure with CXX=clang++")
+endif()
+
+set(AEROLPV_FUZZ_SAN)
+if(NOT AEROLPV_SANITIZE)
+  set(AEROLPV_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+endif()
+
+# The parsers of outside input; each file only depends on headers.
+set(AEROLPV_FUZZ_PARSER_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/tables/table_csv.cc
+  ${PROJECT_SOURCE_DIR}/src/aircraft/aircraft_loader.cc
+  ${PROJECT_SOURCE_DIR}/src/sim/signals.cc)
+set(AEROLPV_FUZZ_HAVE_RANGE OFF)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/trim/grid_range.cc AND
+   EXISTS ${PROJECT_SOURCE_DIR}/include/aerolpv/trim/grid_range.h)
+  list(APPEND AEROLPV_FUZZ_PARSER_SOURCES ${PROJECT_SOURCE_DIR}/src/trim/grid_range.cc)
+  set(AEROLPV_FUZZ_HAVE_RANGE ON)
+endif()
+
+add_library(aerolpv_fuzz_parsers STATIC ${AEROLPV_FUZZ_PARSER_SOURCES})
+target_include_directories(aerolpv_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(aerolpv_fuzz_parsers PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN} -g
+  PRIVATE -fsanitize=fuzzer-no-link)
+target_link_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN})
+target_compile_definitions(aerolpv_fuzz_parsers PRIVATE
+  AEROLPV_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  AEROLPV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/data")
+
+set(AEROLPV_FUZZ_TARGETS table1d_csv table2d_csv aircraft_json signal_csv input_specs)
+if(AEROLPV_FUZZ_HAVE_RANGE)
+  list(APPEND AEROLPV_FUZZ_TARGETS grid_range)
+endif()
+
+foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)
+  add_executable(fuzz_${name} fuzz_${name}.cc)
+  target_link_libraries(fuzz_${name} PRIVATE aerolpv_fuzz_parsers)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${name} PRIVATE
+    AEROLPV_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
+# `ninja aerolpv_fuzz` builds every target.
+add_custom_target(aerolpv_fuzz)
+foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)
+  add_dependencies(aerolpv_fuzz fuzz_${name})
+endforeach()
+# The list of targets, for scripts/test_sanitizers.sh and scripts/fuzz_long.sh.
+file(WRITE ${CMAKE_BINARY_DIR}/fuzz_targets.txt "")
+foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)
+  file(APPEND ${CMAKE_BINARY_DIR}/fuzz_targets.txt "${name}\n")
+endforeach()

@@ -1,0 +1,43 @@
+"""Shared fixtures of the Python tests.
+
+The tests import the in-tree build (ctest sets PYTHONPATH=<build>/python and
+AEROLPV_DATA_DIR=<source>/data); they never depend on an installed copy.
+"""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pytest  # noqa: E402
+
+import aerolpv  # noqa: E402
+
+#: The paper's flight point and deflections (Marcos & Balas 2001, Table 1).
+PAPER_POINT = dict(alpha_deg=2.29, speed_m_s=203.0, altitude_m=7000.0)
+
+
+@pytest.fixture(scope="session")
+def aircraft():
+    return aerolpv.load_b747()
+
+
+@pytest.fixture(scope="session")
+def paper_trim(aircraft):
+    trim = aerolpv.trim_level_flight(aircraft, **PAPER_POINT)
+    assert trim.acceptable, repr(trim)
+    return trim
+
+
+@pytest.fixture(scope="session")
+def function_model(aircraft):
+    """A Function Substitution model at the paper's point on a coarse grid (fast)."""
+    import numpy as np
+
+    return aerolpv.function_substitution_model(
+        aircraft, alpha_deg=np.arange(-4.0, 12.01, 2.0), speed_m_s=np.arange(150.0, 270.1, 20.0),
+        altitude_m=np.arange(5000.0, 10000.1, 1000.0))
+
+
+def pytest_report_header(config):
+    return f"aerolpv {aerolpv.__version__} from {os.path.dirname(aerolpv.__file__)}"

@@ -1,0 +1,71 @@
+// Determinism: the same CLI command gives bit-identical output files across
+// runs, and (for the OpenMP-parallel trim-map) across thread counts.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reliability/cli_process.h"
+
+namespace aerolpv::test {
+namespace {
+
+const std::vector<std::string> kPaperPoint = {"--alpha", "2.29", "--speed", "203", "--altitude", "7000"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(ReliabilityDeterminism, SimulateTwiceGivesBitIdenticalCsv) {
+  ScratchDir dir("determinism");
+  const auto args = with(with({"simulate"}, kPaperPoint),
+                         {"--input", "stabilizer=pulses:2-5:+0.5,12-15:-0.5", "--input",
+                          "thrust=step:4:5000", "--duration", "30", "--rate", "20"});
+  const CliResult a = run_cli(with(args, {"--out", "a.csv"}), dir.path());
+  const CliResult b = run_cli(with(args, {"--out", "b.csv"}), dir.path());
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const std::string ca = slurp(dir / "a.csv"), cb = slurp(dir / "b.csv");
+  ASSERT_GT(ca.size(), 1000u);
+  EXPECT_TRUE(ca == cb) << "two identical simulate runs wrote different bytes";
+}
+
+TEST(ReliabilityDeterminism, SimulateRk4CompleteAeroTwiceGivesBitIdenticalCsv) {
+  ScratchDir dir("determinism_rk4");
+  const auto args = with(with({"simulate"}, kPaperPoint),
+                         {"--input", "elevator=doublet:1:2:1", "--aero", "complete", "--integrator",
+                          "rk4", "--step", "0.02", "--duration", "20", "--rate", "10"});
+  const CliResult a = run_cli(with(args, {"--out", "a.csv"}), dir.path(), {"OMP_NUM_THREADS=1"});
+  const CliResult b = run_cli(with(args, {"--out", "b.csv"}), dir.path(), {"OMP_NUM_THREADS=2"});
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_TRUE(slurp(dir / "a.csv") == slurp(dir / "b.csv"));
+}
+
+/// True when this CLI has the subcommand (trim-map is being added).
+bool has_subcommand(const std::string& name) {
+  ScratchDir dir("help");
+  const CliResult r = run_cli({name, "--help"}, dir.path());
+  return r.code == 0;
+}
+
+TEST(ReliabilityDeterminism, TrimMapIsBitIdenticalAcrossRunsAndThreadCounts) {
+  if (!has_subcommand("trim-map")) GTEST_SKIP() << "aerolpv trim-map does not exist yet";
+  ScratchDir dir("determinism_map");
+  const std::vector<std::string> args = {"trim-map", "--alpha", "0:8:2", "--speed", "180:240:20",
+                                         "--altitude", "6000", "--altitude", "9000", "--no-progress"};
+  const CliResult a = run_cli(with(args, {"--out", "a.csv"}), dir.path(), {"OMP_NUM_THREADS=1"});
+  const CliResult b = run_cli(with(args, {"--out", "b.csv"}), dir.path(), {"OMP_NUM_THREADS=2"});
+  const CliResult c = run_cli(with(args, {"--out", "c.csv"}), dir.path(), {"OMP_NUM_THREADS=2"});
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(c.code, 0) << c.err;
+  const std::string ca = slurp(dir / "a.csv");
+  ASSERT_FALSE(ca.empty());
+  EXPECT_TRUE(ca == slurp(dir / "b.csv")) << "trim-map differs between 1 and 2 threads";
+  EXPECT_TRUE(slurp(dir / "b.csv") == slurp(dir / "c.csv")) << "trim-map differs between two runs";
+}
+
+}  // namespace
+}  // namespace aerolpv::test

@@ -1,0 +1,146 @@
+// Regression tests of the bugs found by the hardening work (sanitizers,
+// fuzzing, property tests, bad-input runs; docs/reliability.md, "Bugs
+// found"). A test named DISABLED_* documents a bug whose fix is in a file
+// owned by someone else: it fails until the fix is in, then the DISABLED_
+// prefix is to be removed.
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/core/error.h"
+#include "aerolpv/tables/table.h"
+#include "aerolpv/tables/table_csv.h"
+#include "aerolpv/trim/grid_range.h"
+#include "reliability/cli_process.h"
+
+namespace aerolpv::test {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Bug 1 (AddressSanitizer: heap-buffer-overflow, include/aerolpv/tables/table.h
+// Axis::find): a NaN argument fails every comparison, std::upper_bound returns
+// end(), the segment index is n - 1 and the lookup reads values_[n] (one past
+// the end). NaN reaches the tables inside an integrator step whose stages
+// went non-finite (DOPRI5 and RK4 only check after the whole step).
+TEST(ReliabilityRegressions, DISABLED_TableLookupAtNaNStaysInBounds) {
+  const Table1D t("t", Axis{"x", {0.0, 1.0, 2.0}}, {10.0, 20.0, 30.0});
+  const double v = t(kNaN);
+  EXPECT_TRUE(std::isnan(v)) << v;
+  const Table2D t2("t2", Axis{"r", {0.0, 1.0, 2.0}}, Axis{"c", {0.0, 1.0}}, {1, 2, 3, 4, 5, 6});
+  EXPECT_TRUE(std::isnan(t2(kNaN, 0.5)));
+  EXPECT_TRUE(std::isnan(t2(0.5, kNaN)));
+}
+
+// Bug 1 through the CLI: RK4 evaluates its stages at a non-finite state
+// before it checks (rk4.h, Step), so the absurd thrust below sends NaN to
+// the tables (ASan: heap-buffer-overflow at table.h:64 from
+// aero_coefficients.h:71). The run must end as non_finite_state, exit 1,
+// with no sanitizer report (run by scripts/test_sanitizers.sh).
+TEST(ReliabilityRegressions, DISABLED_AbsurdInputWithRk4EndsAsNonFiniteWithoutAnOutOfBoundsRead) {
+  ScratchDir dir("absurd_rk4");
+  const CliResult r = run_cli({"simulate", "--alpha", "2.29", "--speed", "203", "--altitude", "7000",
+                               "--input", "thrust=step:1:1e300", "--integrator", "rk4", "--duration",
+                               "10", "--out", "x.csv", "--json"},
+                              dir.path());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err.find("AddressSanitizer"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "non_finite_state");
+  EXPECT_FALSE(j["completed"].get<bool>());
+}
+
+// Bug 2 (rapidcheck, PropertyTable): y0 + (y1 - y0) * t is not y1 at t = 1,
+// so the value at the last breakpoint and every lookup beyond it differ from
+// the data (here 0 instead of 1e-17; -0.0099999999999999985 instead of
+// -0.01), and it can leave [min, max] of the data by an ulp.
+TEST(ReliabilityRegressions, DISABLED_TableLookupIsExactAtTheLastBreakpointAndBeyond) {
+  const Table1D a("a", Axis{"x", {0.0, 1.0}}, {1.0, 1e-17});
+  EXPECT_EQ(a(1.0), 1e-17);
+  EXPECT_EQ(a(5.0), 1e-17);
+  const Table1D b("b", Axis{"x", {0.0, 1.0}}, {0.02, -0.01});
+  EXPECT_EQ(b(1.0), -0.01);
+  const Table2D c("c", Axis{"r", {0.0, 1.0}}, Axis{"c", {0.0, 1.0}}, {-1000.0, -1e-20, -1.0, -1e-20});
+  EXPECT_EQ(c(0.0, 1.0), -1e-20);
+  EXPECT_EQ(c(1.0, 1.0), -1e-20);
+}
+
+// Bug 3 (fuzzing, fuzz_table1d_csv / fuzz_grid_range): "+-1" is accepted as
+// -1 by the table CSV reader (src/tables/table_csv.cc parse_number) and by
+// parse_range (src/trim/grid_range.cc parse_number), which skip a '+' and
+// then let std::from_chars read "-1". The --input grammar rejects it.
+TEST(ReliabilityRegressions, DISABLED_PlusMinusSignIsRejectedEverywhere) {
+  EXPECT_THROW(parse_table1d_csv("mach,value\n+-1,1\n", "t.csv", "t", "mach"), DataError);
+  EXPECT_THROW(parse_table1d_csv("mach,value\n0,+-1\n", "t.csv", "t", "mach"), DataError);
+  EXPECT_THROW(parse_range("+-1"), InputError);
+  EXPECT_THROW(parse_range("+-2:1:1"), InputError);
+}
+
+// Bug 4 (bad-input runs): `simulate --json` with an --out path that is not
+// UTF-8 (legal on Linux) writes the CSV, then nlohmann::json::dump() throws
+// type_error 316 and the CLI ends with "internal error" and exit code 3.
+TEST(ReliabilityRegressions, DISABLED_SimulateJsonWithANonUtf8OutPath) {
+  ScratchDir dir("utf8");
+  const CliResult r = run_cli({"simulate", "--alpha", "2.29", "--speed", "203", "--altitude", "7000",
+                               "--duration", "1", "--out", "bad\xff.csv", "--json"},
+                              dir.path());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out;
+}
+
+// Bug 5 (bad-input runs): a table named in aircraft.json that is not a
+// regular file is read without limit: /dev/zero ends in std::bad_alloc
+// ("internal error", exit 3) or the OOM killer, a FIFO blocks forever, and
+// SIGINT/SIGTERM do not stop it (the handler only sets the flag polled by
+// the integrator loop).
+TEST(ReliabilityRegressions, DISABLED_ATableThatIsAFifoIsRejected) {
+  ScratchDir dir("fifo");
+  const fs::path data = fs::path(AEROLPV_TEST_DATA_DIR) / "b747";
+  fs::create_directories(dir / "b747");
+  for (const char* sub : {"tables", "engine", "corrections"}) {
+    fs::create_directory_symlink(data / sub, dir.path() / "b747" / sub);
+  }
+  ASSERT_EQ(::mkfifo((dir.path() / "b747" / "fifo").c_str(), 0600), 0);
+  std::string json = slurp(data / "aircraft.json");
+  const std::string from = "\"tables/CL_q_mach_alt.csv\"";
+  json.replace(json.find(from), from.size(), "\"fifo\"");
+  std::ofstream(dir.path() / "b747" / "aircraft.json") << json;
+  const CliResult r = run_cli({"trim", "--alpha", "2.29", "--speed", "203", "--altitude", "7000",
+                               "--data-dir", dir.path().string()},
+                              dir.path(), {}, std::chrono::seconds(20));
+  ASSERT_TRUE(r.finished) << "the loader blocked on a FIFO (killed after 20 s)";
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("fifo"), std::string::npos) << r.err;
+}
+
+// Bug 7 (bad-input runs): `trim-map --plot` builds a shell command from the
+// --out and --plot paths in single quotes without escaping them
+// (apps/aerolpv/cmd_trim_map.cc, std::system), so a quote in a file name
+// runs the rest as shell code. Here the name would create INJECTED.
+TEST(ReliabilityRegressions, DISABLED_TrimMapPlotPathIsNotPassedThroughAShell) {
+  ScratchDir dir("inject");
+  (void)run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", "7000", "--out",
+                 "x';touch INJECTED;'.csv", "--plot", "p.png", "--no-progress"},
+                dir.path());
+  EXPECT_FALSE(fs::exists(dir / "INJECTED")) << "the output file name was run as a shell command";
+}
+
+// Bug 8 (determinism test): `trim-map --altitude 6000,9000` (the list form of
+// grid_range.h) is rejected: cmd_trim_map.cc turns a value without ':' into
+// "h:h:1", here "6000,9000:6000,9000:1". parse_range(h) alone accepts all forms.
+TEST(ReliabilityRegressions, DISABLED_TrimMapAcceptsAnAltitudeList) {
+  ScratchDir dir("altlist");
+  const CliResult r = run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude",
+                               "6000,9000", "--out", "x.csv", "--no-progress"},
+                              dir.path());
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace aerolpv::test

@@ -61,5 +61,6 @@ Command register_trim_map(CLI::App& app);
 Command register_linearize(CLI::App& app);
 Command register_compare(CLI::App& app);
 Command register_reproduce(CLI::App& app);
+Command register_export(CLI::App& app);
 
 }  // namespace aerolpv::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
                                         cli::register_linearize(app), cli::register_simulate(app)};
   commands.push_back(cli::register_compare(app));
   commands.push_back(cli::register_reproduce(app));
+  commands.push_back(cli::register_export(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

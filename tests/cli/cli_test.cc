@@ -130,3 +130,25 @@ TEST(Cli, HelpExitsZero) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ExportWritesTheGriddedModel) {
+  const fs::path json = scratch_dir() / "jg.json";
+  const CliRun r = run("export --model jacobian-grid --out " + json.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["model"], "jacobian-grid");
+  std::ifstream in(json);
+  const auto file = nlohmann::json::parse(in);
+  EXPECT_FALSE(file.empty());
+  const fs::path mat = scratch_dir() / "jg.mat";
+  EXPECT_EQ(run("export --model jacobian-grid --format mat --out " + mat.string()).code, 0);
+  EXPECT_GT(fs::file_size(mat), 1000u);
+  const fs::path bad = scratch_dir() / "jg.txt";
+  const CliRun b = run("export --model state --out " + bad.string());
+  EXPECT_EQ(b.code, 2);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+}  // namespace

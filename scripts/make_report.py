@@ -69,7 +69,7 @@ class Run:
         def __init__(self, final_time_s):
             self.final_time_s = final_time_s
 
-    def __init__(self, path, label, completed):
+    def __init__(self, path, label, completed, final_time_s=None):
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
         if not rows:
@@ -80,7 +80,7 @@ class Run:
             setattr(self, key, cols[key])
         self.model_name = label
         self.completed = completed
-        self.summary = Run._Summary(float(self.t[-1]))
+        self.summary = Run._Summary(float(self.t[-1]) if final_time_s is None else float(final_time_s))
 
 
 def load_shared_plot(python_path):
@@ -153,11 +153,12 @@ def save_atomically(fig, path, dpi):
             os.remove(tmp)
 
 
-def draw_time_figure(out_dir, fig_spec, shared, dpi):
+def draw_time_figure(out_dir, fig_spec, shared, dpi, all_runs):
     runs, labels, missing = [], [], []
     for s in fig_spec["series"]:
         if s.get("csv") and os.path.exists(os.path.join(out_dir, s["csv"])):
-            runs.append(Run(os.path.join(out_dir, s["csv"]), s["label"], s["status"] == "completed"))
+            final = (all_runs.get(s["run"]) or {}).get("final_time_s")
+            runs.append(Run(os.path.join(out_dir, s["csv"]), s["label"], s["status"] == "completed", final))
             labels.append(s["label"])
         else:
             missing.append(f"{s['label']}: {s['status']}" + (f" ({s['message']})" if s.get("message") else ""))
@@ -166,10 +167,18 @@ def draw_time_figure(out_dir, fig_spec, shared, dpi):
     title = "\n".join(textwrap.wrap(fig_spec["title"], 88))
     if missing:
         title += "\n" + "\n".join(textwrap.wrap("not shown: " + "; ".join(missing), 88))
-    fig = shared.time_responses(runs, labels=labels, title=title) if shared else local_time_responses(runs, labels, title)
+    note = ""
+    fig = None
+    if shared:
+        try:
+            fig = shared.time_responses(runs, labels=labels, title=title)
+        except Exception as e:  # an API change in the package must not cost the figure
+            note = f" (aerolpv.plot.time_responses failed: {type(e).__name__}: {e}; local panels used)"
+    if fig is None:
+        fig = local_time_responses(runs, labels, title)
     add_events(fig, fig_spec.get("events", []))
     save_atomically(fig, os.path.join(out_dir, fig_spec["file"]), dpi)
-    return "drawn" + ("" if not missing else " without " + "; ".join(missing))
+    return "drawn" + ("" if not missing else " without " + "; ".join(missing)) + note
 
 
 def draw_trim_map(out_dir, fig_spec, dpi):
@@ -219,7 +228,7 @@ def main():
             if spec["id"] == "fig2":
                 message = draw_trim_map(args.out_dir, spec, 150)
             else:
-                message = draw_time_figure(args.out_dir, spec, shared, args.dpi)
+                message = draw_time_figure(args.out_dir, spec, shared, args.dpi, results.get("runs", {}))
             status[spec["id"]] = {"drawn": True, "file": spec["file"], "message": message}
         except Exception as e:  # one failed figure must not stop the others
             status[spec["id"]] = {"drawn": False, "file": spec["file"], "message": f"{type(e).__name__}: {e}"}

@@ -18,6 +18,8 @@ PACKAGES=(
   python3-matplotlib python3-pytest
   # sanitizers and fuzzing (hardening build)
   clang libclang-rt-14-dev
+  # headless browser for the reproduction report check (scripts/check_report_html.py)
+  chromium
 )
 
 missing=()

@@ -475,11 +475,11 @@ ClaimVerdict claim_strong(const ReproductionResult& R) {
   } else if (!f_follows) {
     c.verdict = "does not hold";
     c.reason = fmt::format(
-        "{}Function substitution does not follow the nonlinear response{}: {}{} The "
+        "{}unction substitution does not follow the nonlinear response{}: {}{} The "
         "Function Substitution model is exact only at its grid points and holds theta_eq fixed (its eq. 27-30 "
         "approximations lose accuracy for large pitch excursions), and outside its decomposition grid its "
         "coefficients are held; a response this large is beyond what any of the three models represents.",
-        both_left ? "State and Jacobian do leave the trim map (failed trims), but " : "",
+        both_left ? "State and Jacobian do leave the trim map (failed trims), but f" : "F",
         both_fail ? " (nor do state and Jacobian)" : " (while state or Jacobian does)", facts, nl_text);
   } else {
     c.verdict = "partly holds";
@@ -597,9 +597,11 @@ ClaimVerdict claim_retrim(const ReproductionResult& R) {
   c.reason = fmt::format(
       "The structural part holds: the {} and {} models re-trim (Newton on the exact AD Jacobian, warm-started) at "
       "every right-hand-side evaluation, {} and {} trims in one 60-s deflection-1 run, while Function Substitution "
-      "trims once and solves {} linear programs ({} grid points) when it is built. 'Slow' was a property of the "
-      "paper's Matlab fminsearch re-trim; here a re-trimming run costs a fraction of a second and the one-off LP "
-      "decomposition is the most expensive single item (see the timing section).",
+      "trims once and solves {} linear programs ({} grid points) when it is built. 'Slow' is only relative: "
+      "the paper's slowness came from its Matlab fminsearch re-trim; here a re-trimming run is slower than a "
+      "nonlinear or Function Substitution run but takes milliseconds, and the one-off LP decomposition is the "
+      "most expensive single item of the reproduction (the timing section gives this run's times; wall times are "
+      "kept out of results.json, so this verdict rests on the counts).",
       ms, mj, ns, nj, fm->summary.lps, fm->summary.points);
   return c;
 }
@@ -627,8 +629,7 @@ ReproductionResult run_reproduction(std::shared_ptr<const Aircraft> aircraft, co
   R.mass_kg = aircraft->params.mass_kg;
   R.iyy_kg_m2 = aircraft->params.iyy_kg_m2;
   R.xcg_mac = aircraft->params.xcg_mac;
-  R.aero = aero;
-  R.aero.model = AeroModelKind::kReduced;
+  R.aero = aero;  // the paper's reduced model by default; Fig. 1 runs both
   const int threads = options.threads > 0 ? options.threads : std::max(1, omp_get_max_threads());
   R.threads = threads;
 
@@ -1465,7 +1466,7 @@ nlohmann::json ReproductionResult::timing_json() const {
   for (const ExperimentRecord& e : experiments) {
     if (e.status != ExperimentStatus::kSkipped) ex[e.id] = e.wall_time_s;
   }
-  j["experiments_cpu_s"] = ex;
+  j["experiments_simulation_cpu_s"] = ex;  // simulations only; model builds are in function_model_builds
   nlohmann::json b = nlohmann::json::array();
   for (const FunctionModelRecord& m : function_models) {
     b.push_back({{"label", m.label},
@@ -1516,9 +1517,14 @@ std::string ReproductionResult::TimingReport() const {
                                             m.summary.solve_time_s)
                               : " (failed)");
   }
-  os << fmt::format("  (cpu) {} simulations                   {:7.2f} s: nonlinear {} runs {:.2f} s, "
-                    "re-trimming {} runs {:.2f} s, Function Substitution {} runs {:.2f} s\n",
-                    runs.size(), sim_total, n_nl, nonlinear, n_retrim, retrim, n_f, function);
+  auto mean_ms = [](double total, long n) { return n > 0 ? 1e3 * total / static_cast<double>(n) : 0.0; };
+  os << fmt::format("  (cpu) {} simulations                   {:7.2f} s\n", runs.size(), sim_total);
+  os << fmt::format("        nonlinear             {:3} runs {:7.3f} s ({:.1f} ms per run)\n", n_nl, nonlinear,
+                    mean_ms(nonlinear, n_nl));
+  os << fmt::format("        re-trimming           {:3} runs {:7.3f} s ({:.1f} ms per run, a trim at every evaluation)\n",
+                    n_retrim, retrim, mean_ms(retrim, n_retrim));
+  os << fmt::format("        Function Substitution {:3} runs {:7.3f} s ({:.1f} ms per run, after its decomposition)\n",
+                    n_f, function, mean_ms(function, n_f));
   return os.str();
 }
 

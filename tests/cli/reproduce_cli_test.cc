@@ -28,14 +28,22 @@ struct CliRun {
   std::string err;
 };
 
+/// A scratch directory per test process, removed at exit.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("aerolpv_reproduce_cli_test_" + std::to_string(::getpid()));
+  Scratch() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
 fs::path scratch_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("aerolpv_reproduce_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const Scratch scratch;
+  return scratch.dir;
 }
 
 std::string slurp(const fs::path& p) {
@@ -121,8 +129,12 @@ TEST(ReproduceCli, WritesEveryFigureTableAndReport) {
 }
 
 TEST(ReproduceCli, TwoRunsGiveIdenticalResults) {
-  const fs::path& a = full_run_dir();
+  // Without figures (they do not enter results.json) to keep the test fast;
+  // one run on 1 thread, one on all cores.
+  const fs::path a = scratch_dir() / "first";
   const fs::path b = scratch_dir() / "again";
+  const CliRun first = run("reproduce --no-figures --out " + a.string());
+  ASSERT_EQ(first.code, 0) << first.err;
   const CliRun r = run("reproduce --no-figures --threads 1 --out " + b.string() + " --json");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(a / "results.json"), slurp(b / "results.json"));

@@ -43,7 +43,7 @@ rc::Gen<Run> random_run(std::size_t n, double dt) {
                       });
 }
 
-AEROLPV_PROP(PropertyErrorIndex, IsZeroForIdenticalRuns, 300, ()) {
+AEROLPV_PROP(PropertyErrorIndex, IsZeroForIdenticalRuns, 500, ()) {
   const auto n = static_cast<std::size_t>(*property::uniform_int(2, 200));
   const Run a = *random_run(n, *uniform(0.001, 1.0));
   const ErrorIndex e = error_index(a.t, a.x, a.t, a.x);
@@ -52,7 +52,7 @@ AEROLPV_PROP(PropertyErrorIndex, IsZeroForIdenticalRuns, 300, ()) {
   RC_ASSERT(e.coverage == 1.0);
 }
 
-AEROLPV_PROP(PropertyErrorIndex, AbsoluteIndicesAreSymmetricAndNoneIsNegative, 300, ()) {
+AEROLPV_PROP(PropertyErrorIndex, AbsoluteIndicesAreSymmetricAndNoneIsNegative, 500, ()) {
   const auto n = static_cast<std::size_t>(*property::uniform_int(2, 200));
   const double dt = *uniform(0.001, 1.0);
   const Run a = *random_run(n, dt);

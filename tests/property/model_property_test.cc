@@ -1,8 +1,9 @@
 // Property tests of the nonlinear model and its trim (rapidcheck):
 //  * the exact AD Jacobians equal central finite differences at random
 //    points of the flight envelope (both aero models);
-//  * every trim that trim_level_flight calls acceptable is an equilibrium:
-//    the scaled residual at the returned (x, u) is below 1e-9 g.
+//  * every trim that trim_level_flight calls acceptable (or just converged)
+//    is an equilibrium: the scaled residual at the returned (x, u) is below
+//    1e-9 g, and it is level flight (q = 0, theta = alpha).
 #include <algorithm>
 #include <cmath>
 
@@ -101,11 +102,11 @@ void check_ad_against_fd(AeroModelKind kind) {
   RC_TAG(compared == kNumStates + kNumInputs ? "all 8 directions compared" : "a direction skipped (kink)");
 }
 
-AEROLPV_PROP(PropertyModel, ReducedAdJacobianEqualsCentralDifferences, 500, ()) {
+AEROLPV_PROP(PropertyModel, ReducedAdJacobianEqualsCentralDifferences, 1000, ()) {
   check_ad_against_fd(AeroModelKind::kReduced);
 }
 
-AEROLPV_PROP(PropertyModel, CompleteAdJacobianEqualsCentralDifferences, 500, ()) {
+AEROLPV_PROP(PropertyModel, CompleteAdJacobianEqualsCentralDifferences, 1000, ()) {
   check_ad_against_fd(AeroModelKind::kComplete);
 }
 
@@ -113,10 +114,18 @@ void check_acceptable_trim_is_equilibrium(AeroModelKind kind) {
   const Aircraft& ac = *test::b747();
   AeroOptions o;
   o.model = kind;
-  const double alpha_deg = *uniform(-2, 12);
-  const double h = *uniform(0, 12000);
-  const double mach = *uniform(0.25, 0.92);
+  // Half the cases anywhere in the envelope of the data; half in the cruise
+  // envelope within 0.25 deg of the alpha that trims with the elevator at zero
+  // (most of those are acceptable).
+  const bool near_trim = *rc::gen::arbitrary<bool>();
+  const double h = near_trim ? *uniform(3000, 11000) : *uniform(0, 12000);
+  const double mach = near_trim ? *uniform(0.45, 0.85) : *uniform(0.25, 0.92);
   const double v = mach * isa(h).speed_of_sound_m_s;
+  double alpha_deg = *uniform(-2, 12);
+  if (near_trim) {
+    const TrimResult c = trim_conventional(ac, o, v, h, 0.0, FixedEffector::kElevator, 0.0);
+    if (c.converged) alpha_deg = std::clamp(c.state.alpha_rad / kDegToRad + *uniform(-0.25, 0.25), -2.0, 12.0);
+  }
   TrimResult r;
   try {
     r = trim_level_flight(ac, o, alpha_deg * kDegToRad, v, h);
@@ -124,17 +133,19 @@ void check_acceptable_trim_is_equilibrium(AeroModelKind kind) {
     RC_FAIL(std::string("a point inside the envelope was rejected: ") + e.what());
   }
   RC_TAG(r.acceptable ? "acceptable" : (r.converged ? "converged, outside limits" : "not converged"));
-  if (!r.acceptable) return;
+  if (!r.converged) return;  // acceptable implies converged
   const Eigen::Vector3d res = scaled_trim_residual(ac, o, r.state.to_vector(), r.controls.to_vector());
   RC_ASSERT(res.norm() < 1e-9);
   RC_ASSERT(std::abs(res.norm() - r.residual_norm) <= 1e-12);
+  RC_ASSERT(r.state.q_rad_s == 0.0);
+  RC_ASSERT(r.state.theta_rad == r.state.alpha_rad);  // level flight
 }
 
-AEROLPV_PROP(PropertyTrim, ReducedAcceptableTrimIsAnEquilibrium, 300, ()) {
+AEROLPV_PROP(PropertyTrim, ReducedAcceptableTrimIsAnEquilibrium, 500, ()) {
   check_acceptable_trim_is_equilibrium(AeroModelKind::kReduced);
 }
 
-AEROLPV_PROP(PropertyTrim, CompleteAcceptableTrimIsAnEquilibrium, 300, ()) {
+AEROLPV_PROP(PropertyTrim, CompleteAcceptableTrimIsAnEquilibrium, 500, ()) {
   check_acceptable_trim_is_equilibrium(AeroModelKind::kComplete);
 }
 

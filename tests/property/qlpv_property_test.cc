@@ -76,11 +76,11 @@ void check_model_at_trim(std::string_view name) {
   RC_ASSERT(std::abs(f_model(StateIndex::kAltitude) - f_nl(StateIndex::kAltitude)) <= 1e-9);
 }
 
-AEROLPV_PROP(PropertyQlpv, QlpvFormEqualsNonlinearAtItsTrim, 200, ()) { check_model_at_trim("qlpv-form"); }
-AEROLPV_PROP(PropertyQlpv, JacobianEqualsNonlinearAtItsTrim, 100, ()) { check_model_at_trim("jacobian"); }
-AEROLPV_PROP(PropertyQlpv, JacobianGridEqualsNonlinearAtItsTrim, 30, ()) { check_model_at_trim("jacobian-grid"); }
-AEROLPV_PROP(PropertyQlpv, StateTransformationEqualsNonlinearAtItsTrim, 100, ()) { check_model_at_trim("state"); }
-AEROLPV_PROP(PropertyQlpv, FunctionSubstitutionEqualsNonlinearAtItsTrim, 30, ()) { check_model_at_trim("function"); }
+AEROLPV_PROP(PropertyQlpv, QlpvFormEqualsNonlinearAtItsTrim, 500, ()) { check_model_at_trim("qlpv-form"); }
+AEROLPV_PROP(PropertyQlpv, JacobianEqualsNonlinearAtItsTrim, 300, ()) { check_model_at_trim("jacobian"); }
+AEROLPV_PROP(PropertyQlpv, JacobianGridEqualsNonlinearAtItsTrim, 200, ()) { check_model_at_trim("jacobian-grid"); }
+AEROLPV_PROP(PropertyQlpv, StateTransformationEqualsNonlinearAtItsTrim, 300, ()) { check_model_at_trim("state"); }
+AEROLPV_PROP(PropertyQlpv, FunctionSubstitutionEqualsNonlinearAtItsTrim, 100, ()) { check_model_at_trim("function"); }
 
 TEST(PropertyQlpv, EveryFactoryNameIsCovered) {
   // The properties above cover every quasi-LPV name; a new name must get one.

@@ -71,11 +71,11 @@ TEST(ReliabilityRegressions, DISABLED_TableLookupIsExactAtTheLastBreakpointAndBe
   EXPECT_EQ(c(1.0, 1.0), -1e-20);
 }
 
-// Bug 3 (fuzzing, fuzz_table1d_csv / fuzz_grid_range): "+-1" is accepted as
-// -1 by the table CSV reader (src/tables/table_csv.cc parse_number) and by
-// parse_range (src/trim/grid_range.cc parse_number), which skip a '+' and
-// then let std::from_chars read "-1". The --input grammar rejects it.
-TEST(ReliabilityRegressions, DISABLED_PlusMinusSignIsRejectedEverywhere) {
+// Bug 3 (review of the parsers, fixed in 9233a78): "+-1" was accepted as -1
+// by the table CSV reader (src/tables/table_csv.cc parse_number) and by
+// parse_range (src/trim/grid_range.cc parse_number), which skipped a '+' and
+// then let std::from_chars read "-1". The --input grammar rejects it too.
+TEST(ReliabilityRegressions, PlusMinusSignIsRejectedEverywhere) {
   EXPECT_THROW(parse_table1d_csv("mach,value\n+-1,1\n", "t.csv", "t", "mach"), DataError);
   EXPECT_THROW(parse_table1d_csv("mach,value\n0,+-1\n", "t.csv", "t", "mach"), DataError);
   EXPECT_THROW(parse_range("+-1"), InputError);

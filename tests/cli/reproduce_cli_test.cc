@@ -120,8 +120,10 @@ TEST(ReproduceCli, WritesEveryFigureTableAndReport) {
   // Timing only in timing.json.
   const nlohmann::json t = nlohmann::json::parse(slurp(d / "timing.json"));
   EXPECT_GT(t["total_s"].get<double>(), 0.0);
-  EXPECT_EQ(slurp(d / "results.json").find("wall_time"), std::string::npos);
-  EXPECT_EQ(slurp(d / "results.json").find("_time_s\": 0."), std::string::npos);
+  const std::string results = slurp(d / "results.json");
+  for (const char* key : {"wall_time", "build_time_s", "simulate_time_s", "setup_time_s", "solve_time_s"}) {
+    EXPECT_EQ(results.find(key), std::string::npos) << key;
+  }
   // No temporary files left behind.
   for (const auto& e : fs::recursive_directory_iterator(d)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();

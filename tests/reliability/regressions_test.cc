@@ -91,7 +91,10 @@ TEST(ReliabilityRegressions, DISABLED_SimulateJsonWithANonUtf8OutPath) {
                                "--duration", "1", "--out", "bad\xff.csv", "--json"},
                               dir.path());
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out;
+  EXPECT_NO_THROW({
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j.is_object());
+  }) << r.out;
 }
 
 // Bug 5 (bad-input runs): a table named in aircraft.json that is not a

@@ -9,7 +9,6 @@
 #
 #   nohup bash scripts/fuzz_long.sh > /tmp/fuzz_long.out 2>&1 &
 #   AEROLPV_FUZZ_SECONDS=60 bash scripts/fuzz_long.sh table1d_csv grid_range   # appends to summary.tsv
-#   AEROLPV_FUZZ_SKIP_KNOWN_BUGS=1 ...   skip inputs that hit an already reported bug (see the targets)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${AEROLPV_FUZZ_BUILD_DIR:-build-fuzz}

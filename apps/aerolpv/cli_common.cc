@@ -1,8 +1,15 @@
 #include "cli_common.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
 #include "aerolpv/core/validate.h"
@@ -79,7 +86,15 @@ std::atomic<bool>& interrupt_flag() {
 }
 
 namespace {
-extern "C" void on_interrupt(int) { interrupt_flag().store(true); }
+// The first SIGINT/SIGTERM sets the flag the long loops poll (they stop
+// cleanly and write nothing); a second one, for a process blocked where
+// nothing polls, ends it with the default action.
+extern "C" void on_interrupt(int sig) {
+  if (interrupt_flag().exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 }  // namespace
 
 void install_interrupt_handler() {
@@ -87,8 +102,36 @@ void install_interrupt_handler() {
   std::signal(SIGTERM, on_interrupt);
 }
 
-void print_json_line(const std::string& dumped) {
-  std::cout << dumped << std::endl;
+int run_program(const std::vector<std::string>& argv) {
+  if (argv.empty()) return 127;
+  std::vector<char*> args;
+  args.reserve(argv.size() + 1);
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  if (::posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return 127;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return 127;
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 127;
+}
+
+std::string display_command(const std::vector<std::string>& argv) {
+  std::string out;
+  for (const std::string& a : argv) {
+    if (!out.empty()) out += ' ';
+    out += '\'';
+    for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
+}
+
+void print_json_line(const nlohmann::json& j) {
+  std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
 }
 
 }  // namespace aerolpv::cli

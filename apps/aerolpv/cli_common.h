@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
@@ -52,8 +53,19 @@ std::atomic<bool>& interrupt_flag();
 /// Installs the SIGINT/SIGTERM handlers that set interrupt_flag().
 void install_interrupt_handler();
 
-/// Prints one JSON object on one line to stdout.
-void print_json_line(const std::string& dumped);
+/// Runs the program argv[0] (a path, or a name looked up in PATH) with the
+/// arguments argv[1..] as they are, without a shell (a quote or `;` in a
+/// file name is just a character), and waits for it. Returns its exit status: 128 + N if signal
+/// N ended it, 127 if it could not be started.
+int run_program(const std::vector<std::string>& argv);
+
+/// argv as one line a person can paste into a shell (single-quoted words).
+std::string display_command(const std::vector<std::string>& argv);
+
+/// Prints one JSON object on one line to stdout. Strings that are not valid
+/// UTF-8 (a file name is any byte string on Linux) are printed with U+FFFD
+/// in place of the bad bytes instead of failing the command.
+void print_json_line(const nlohmann::json& j);
 
 Command register_trim(CLI::App& app);
 Command register_simulate(CLI::App& app);

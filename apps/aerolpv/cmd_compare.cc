@@ -124,7 +124,7 @@ Command register_compare(CLI::App& app) {
       }
     }
     if (args->json) {
-      print_json_line(result.to_json(true).dump());
+      print_json_line(result.to_json(true));
     } else {
       std::cout << result.Table();
       std::cout << fmt::format("wall time {:.2f} s", result.wall_time_s);

@@ -51,7 +51,7 @@ Command register_export(CLI::App& app) {
     const LpvExportSummary s =
         export_model(args->model, ac, args->aircraft.aero_options(), mf, format, args->out);
     if (args->json) {
-      print_json_line(s.to_json().dump());
+      print_json_line(s.to_json());
     } else {
       std::cerr << s.BriefReport() << std::endl;
     }

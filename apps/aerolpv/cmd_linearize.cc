@@ -29,7 +29,7 @@ Command register_linearize(CLI::App& app) {
                                               args->point.alpha_deg * units::kDegToRad,
                                               args->point.speed_m_s, args->point.altitude_m);
     if (args->json) {
-      print_json_line(lin.to_json().dump());
+      print_json_line(lin.to_json());
     } else {
       std::cout << lin.FullReport();
     }

@@ -36,12 +36,6 @@ namespace aerolpv::cli {
 
 namespace {
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -155,19 +149,19 @@ Command register_reproduce(CLI::App& app) {
       const auto t_plot = std::chrono::steady_clock::now();
       // The Python package of this build (if it was built), so that the figures
       // share aerolpv.plot's code path; make_report.py falls back to its own panels.
-      std::string python_path;
+      // No shell: the paths are passed as they are.
+      std::vector<std::string> cmd = {args->python, args->plot_script, dir.string()};
       const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
       if (!ec && std::filesystem::is_directory(exe.parent_path() / "python" / "aerolpv")) {
-        python_path = " --python-path " + shell_quote((exe.parent_path() / "python").string());
+        cmd.push_back("--python-path");
+        cmd.push_back((exe.parent_path() / "python").string());
       }
-      const std::string cmd = fmt::format("{} {} {}{}", shell_quote(args->python), shell_quote(args->plot_script),
-                                          shell_quote(dir.string()), python_path);
-      const int rc = std::system(cmd.c_str());
+      const int rc = run_program(cmd);
       plot_time = seconds_since(t_plot);
       ro.plot_time_s = plot_time;
       ro.figures = read_figure_status(result, dir);
       if (rc != 0) {
-        ro.figures_note = fmt::format("the plotting command failed (exit status {}): {}", rc, cmd);
+        ro.figures_note = fmt::format("the plotting command failed (exit status {}): {}", rc, display_command(cmd));
         std::cerr << "aerolpv: warning: " << ro.figures_note << std::endl;
       }
       std::ifstream in(dir / "figures" / "figures.json");
@@ -207,7 +201,7 @@ Command register_reproduce(CLI::App& app) {
       j["reproduction_s"] = result.wall_time_s;
       j["total_s"] = total;
       j["out"] = dir.string();
-      print_json_line(j.dump());
+      print_json_line(j);
     }
     return 0;
   };

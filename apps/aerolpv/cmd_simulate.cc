@@ -151,7 +151,7 @@ Command register_simulate(CLI::App& app) {
       j["samples"] = result.summary.output_samples;
       j["wall_time_s"] = result.summary.wall_time_s;
       j["out"] = args->out;
-      print_json_line(j.dump());
+      print_json_line(j);
     } else {
       std::cerr << result.summary.BriefReport() << std::endl;
     }

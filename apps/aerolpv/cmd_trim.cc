@@ -59,7 +59,7 @@ Command register_trim(CLI::App& app) {
     const auto ac = args->aircraft.load();
     const TrimResult r = trim(*ac, args->aircraft.aero_options(), req);
     if (args->json) {
-      print_json_line(r.to_json().dump());
+      print_json_line(r.to_json());
     } else {
       std::cout << r.FullReport();
     }

@@ -34,7 +34,7 @@ Command register_trim_map(CLI::App& app) {
       "trim-map", "Map where an acceptable trim (paper mode) exists over an alpha x V (x h) grid");
   args->aircraft.add_to(sub);
   sub->add_option("--altitude", args->altitudes,
-                  "Altitude(s), m: a value or a range START:STOP:STEP; repeatable")->capture_default_str();
+                  "Altitude(s), m: a value, a list A,B,... or a range START:STOP:STEP; repeatable")->capture_default_str();
   sub->add_option("--alpha", args->alpha, "Alpha range, deg, START:STOP:STEP")->capture_default_str();
   sub->add_option("--speed", args->speed, "Speed range, m/s, START:STOP:STEP")->capture_default_str();
   sub->add_option("--out", args->out, "CSV file to write (written atomically)")->required();
@@ -46,10 +46,10 @@ Command register_trim_map(CLI::App& app) {
     TrimMapOptions opt;
     for (double a : parse_range(args->alpha)) opt.alpha_rad.push_back(a * units::kDegToRad);
     opt.speed_m_s = parse_range(args->speed);
+    // Each --altitude is a value, a list A,B,... or a range START:STOP:STEP
+    // (grid_range.h); repeated options are merged.
     for (const std::string& h : args->altitudes) {
-      for (double v : parse_range(h.find(':') == std::string::npos ? h + ":" + h + ":1" : h)) {
-        opt.altitude_m.push_back(v);
-      }
+      for (double v : parse_range(h)) opt.altitude_m.push_back(v);
     }
     std::sort(opt.altitude_m.begin(), opt.altitude_m.end());
     opt.altitude_m.erase(std::unique(opt.altitude_m.begin(), opt.altitude_m.end()), opt.altitude_m.end());
@@ -78,14 +78,17 @@ Command register_trim_map(CLI::App& app) {
     write_trim_map_csv(map, file.stream());
     file.commit();
     if (!args->plot.empty()) {
-      const std::string cmd = fmt::format("/usr/bin/python3 '{}/scripts/plot_trim_map.py' '{}' --out '{}'",
-                                          AEROLPV_SOURCE_DIR, args->out, args->plot);
-      if (std::system(cmd.c_str()) != 0) {
-        throw OutputError(fmt::format("plotting '{}' failed (command: {})", args->plot, cmd));
+      // No shell: the file names are passed as they are.
+      const std::vector<std::string> cmd = {"/usr/bin/python3",
+                                            std::string(AEROLPV_SOURCE_DIR) + "/scripts/plot_trim_map.py",
+                                            args->out, "--out", args->plot};
+      if (const int rc = run_program(cmd); rc != 0) {
+        throw OutputError(fmt::format("plotting '{}' failed (exit status {}; command: {})", args->plot, rc,
+                                      display_command(cmd)));
       }
     }
     if (args->json) {
-      print_json_line(map.to_json().dump());
+      print_json_line(map.to_json());
     } else {
       std::cerr << map.BriefReport() << std::endl;
     }

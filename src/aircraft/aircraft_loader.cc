@@ -24,7 +24,9 @@ json read_json(const fs::path& path) {
   const std::string text = read_text_file(path);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error (syntax) and out_of_range (a number that overflows a
+    // double, e.g. 1e400) alike: the file is bad, not the program.
     throw DataError(fmt::format("{}: invalid JSON: {}", path.string(), e.what()));
   }
 }

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 
 #include "aerolpv/aircraft/aircraft_loader.h"
 #include "aerolpv/core/error.h"
+#include "aerolpv/tables/table_csv.h"
 
 namespace aerolpv {
 
@@ -23,11 +25,10 @@ constexpr const char* kTable3File = "marcos_balas_2001_table3.csv";
 constexpr const char* kExperimentsFile = "marcos_balas_2001_experiments.json";
 
 std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DataError(fmt::format("{}: cannot open the paper data file", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  if (!std::filesystem::exists(file)) {
+    throw DataError(fmt::format("{}: cannot open the paper data file", file.string()));
+  }
+  return read_text_file(file);
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {

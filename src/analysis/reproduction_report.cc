@@ -693,7 +693,7 @@ void write_reproduction_data(const ReproductionResult& R, const Aircraft& aircra
     }
     write_text(dir / "tables" / "claims.md", os.str());
   }
-  write_text(dir / "results.json", R.results_json().dump(2) + "\n");
+  write_text(dir / "results.json", R.results_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 void write_reproduction_timing(const ReproductionResult& result, const nlohmann::json& extra,
@@ -702,7 +702,7 @@ void write_reproduction_timing(const ReproductionResult& result, const nlohmann:
   if (extra.is_object()) {
     for (const auto& [k, v] : extra.items()) j[k] = v;
   }
-  write_text(dir / "timing.json", j.dump(2) + "\n");
+  write_text(dir / "timing.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 void write_reproduction_report(const ReproductionResult& result, const ReportOptions& options,

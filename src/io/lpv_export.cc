@@ -760,7 +760,7 @@ LpvExportSummary write_lpv_export(const LpvExport& data, LpvExportFormat format,
         throw InputError(fmt::format("a JSON export of {} grid points is too large (at most {}); use mat or csv",
                                      data.size(), kMaxJsonExportPoints));
       }
-      write_file_atomically(path, data.to_json().dump(1) + "\n");
+      write_file_atomically(path, data.to_json().dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
       break;
     }
     case LpvExportFormat::kCsv: {

@@ -46,6 +46,11 @@ double value_of(const Tangent<T>& x) {
 }
 
 template <class T>
+void set_value(Tangent<T>& x, double v) {
+  aerolpv::set_value(x.v, v);
+}
+
+template <class T>
 Tangent<T> operator-(const Tangent<T>& a) {
   return {-a.v, -a.d};
 }

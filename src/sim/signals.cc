@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
+#include "aerolpv/tables/table_csv.h"
 
 namespace aerolpv {
 
@@ -215,11 +216,15 @@ class SpecParser {
     std::filesystem::path file(name);
     if (file.is_relative()) file = base_dir_ / file;
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
+    if (!std::filesystem::exists(file, ec)) {
       throw DataError(fmt::format("input spec '{}': input series file '{}' does not exist", spec_,
                                   file.string()));
     }
-    return read_signal_csv(file, scale);
+    try {
+      return read_signal_csv(file, scale);  // refuses FIFOs, devices, directories
+    } catch (const DataError& e) {
+      throw DataError(fmt::format("input spec '{}': {}", spec_, e.what()));
+    }
   }
 
   std::string_view spec_;
@@ -346,8 +351,8 @@ std::vector<double> Signal::breakpoints() const {
 
 Signal read_signal_csv(const std::filesystem::path& file, double value_scale) {
   const std::string name = file.string();
-  std::ifstream in(file);
-  if (!in) throw DataError(fmt::format("input series file '{}' cannot be opened", name));
+  // read_text_file refuses FIFOs, devices and files over 64 MiB.
+  std::istringstream in(read_text_file(file));
   std::vector<double> times, values;
   std::string line_text;
   long line = 0;

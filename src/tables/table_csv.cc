@@ -152,6 +152,27 @@ Table2D parse_table2d_csv(std::string_view text, const std::string& source,
 }
 
 std::string read_text_file(const std::filesystem::path& path) {
+  // Only regular files (after symlinks) of bounded size: a FIFO would block
+  // the loader forever and /dev/zero would exhaust memory.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) {
+    throw DataError(fmt::format("{}: cannot open file (it does not exist)", path.string()));
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    throw DataError(fmt::format("{}: not a regular file (a {}); data files must be regular files",
+                                path.string(),
+                                std::filesystem::is_directory(st) ? "directory"
+                                : std::filesystem::is_fifo(st)    ? "FIFO"
+                                : std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st)
+                                    ? "device"
+                                    : "special file"));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTextFileBytes) {
+    throw DataError(fmt::format("{}: {} bytes is larger than the allowed {} bytes for a data file",
+                                path.string(), size, kMaxTextFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(fmt::format("{}: cannot open file", path.string()));
   std::ostringstream ss;

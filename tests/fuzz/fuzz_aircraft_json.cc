@@ -50,22 +50,6 @@ bool names_outside_file(const nlohmann::json& j) {
   return false;
 }
 
-/// With AEROLPV_FUZZ_SKIP_KNOWN_BUGS set, inputs that hit a bug already
-/// reported are skipped, so that a long run can look for new ones:
-/// a JSON number that overflows a double (json::out_of_range 406, not caught
-/// by read_json; tests/reliability/fuzz_regressions_test.cc).
-bool hits_known_bug(const uint8_t* data, size_t size) {
-  static const bool skip = std::getenv("AEROLPV_FUZZ_SKIP_KNOWN_BUGS") != nullptr;
-  if (!skip) return false;
-  try {
-    (void)nlohmann::json::parse(data, data + size);
-  } catch (const nlohmann::json::out_of_range&) {
-    return true;
-  } catch (const nlohmann::json::exception&) {
-  }
-  return false;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -74,7 +58,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const nlohmann::json j = nlohmann::json::parse(data, data + size, nullptr, false);
     if (!j.is_discarded() && names_outside_file(j)) return -1;  // not added to the corpus
   }
-  if (hits_known_bug(data, size)) return -1;
   aerolpv::fuzz::write_bytes(dir / "aircraft.json", data, size);
   try {
     const aerolpv::Aircraft ac = aerolpv::load_aircraft(dir);

@@ -1,7 +1,9 @@
 // Fuzz target: parse_table1d_csv (the 1-D table CSV of data/b747/*/).
 // On success the table is looked up at and between its breakpoints and
-// beyond its ends: the value must lie within [min, max] of the data (up to
-// rounding) and be the data value at the first and interior breakpoints.
+// beyond its ends: the value must lie within [min, max] of the data, with no
+// rounding allowance (std::lerp's value is bounded and monotone, and its
+// mixed-sign form does not overflow), and be the data value, bit for bit,
+// at every breakpoint and beyond the ends.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,31 +21,25 @@ void check_table(const aerolpv::Table1D& t) {
   FUZZ_CHECK(!x.empty() && x.size() == y.size(), "axis and values sizes");
   const auto [lo_it, hi_it] = std::minmax_element(y.begin(), y.end());
   const double lo = *lo_it, hi = *hi_it;
-  double scale = 0.0;
-  for (double v : y) scale = std::max(scale, std::abs(v));
-  // Differences of values above ~1e307 overflow; the hull check is for data
-  // of a physical magnitude.
-  if (scale > 1e300) return;
   double span = 0.0;
   for (double v : x) span = std::max(span, std::abs(v));
-  const double tol = 4 * std::numeric_limits<double>::epsilon() * scale;
   aerolpv::LookupCounter counter;
   auto in_hull = [&](double xq) {
     const double v = t(xq, &counter);
-    FUZZ_CHECK(v >= lo - tol && v <= hi + tol, "1-D lookup outside [min, max] of the data");
+    FUZZ_CHECK(v >= lo && v <= hi, "1-D lookup outside [min, max] of the data");
   };
   for (size_t i = 0; i < x.size(); ++i) {
     in_hull(x[i]);
-    if (i + 1 < x.size()) {
-      FUZZ_CHECK(t(x[i]) == y[i], "1-D lookup at a breakpoint is not the data value");
-      in_hull(x[i] + 0.5 * (x[i + 1] - x[i]));
-    }
+    FUZZ_CHECK(t(x[i]) == y[i], "1-D lookup at a breakpoint is not the data value");
+    if (i + 1 < x.size()) in_hull(x[i] + 0.5 * (x[i + 1] - x[i]));
   }
   counter = {};
   if (span < 1e300) {
     in_hull(x.front() - 1.0 - span);
     in_hull(x.back() + 1.0 + span);
     FUZZ_CHECK(counter.clamped == 2, "lookups beyond the ends are counted");
+    FUZZ_CHECK(t(x.front() - 1.0 - span) == y.front() && t(x.back() + 1.0 + span) == y.back(),
+               "lookups beyond the ends hold the end values");
   }
 }
 

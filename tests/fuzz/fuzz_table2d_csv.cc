@@ -1,8 +1,8 @@
 // Fuzz target: parse_table2d_csv (the 2-D table CSV of data/b747/*/), with
 // every (row, column) pair the aircraft loader asks for. On success the
 // table is looked up at and between its grid points and beyond its edges:
-// the value must lie within [min, max] of the data (up to rounding) and be
-// the data value at grid points that are not on the last row or column.
+// the value must lie within [min, max] of the data, with no rounding
+// allowance, and be the data value, bit for bit, at every grid point.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,24 +22,20 @@ void check_table(const aerolpv::Table2D& t) {
   FUZZ_CHECK(!r.empty() && !c.empty() && z.size() == r.size() * c.size(), "grid size");
   const auto [lo_it, hi_it] = std::minmax_element(z.begin(), z.end());
   const double lo = *lo_it, hi = *hi_it;
-  double scale = 0.0;
-  for (double v : z) scale = std::max(scale, std::abs(v));
-  if (scale > 1e300) return;  // differences overflow; see fuzz_table1d_csv.cc
   double span = 0.0;
   for (double v : r) span = std::max(span, std::abs(v));
   for (double v : c) span = std::max(span, std::abs(v));
-  const double tol = 8 * std::numeric_limits<double>::epsilon() * scale;
   auto in_hull = [&](double rq, double cq) {
     const double v = t(rq, cq);
-    FUZZ_CHECK(v >= lo - tol && v <= hi + tol, "2-D lookup outside [min, max] of the data");
+    FUZZ_CHECK(v >= lo && v <= hi, "2-D lookup outside [min, max] of the data");
   };
   // Bounded work per input: at most 64 x 64 grid points are visited.
   const size_t ni = std::min<size_t>(r.size(), 64), nj = std::min<size_t>(c.size(), 64);
   for (size_t i = 0; i < ni; ++i) {
     for (size_t j = 0; j < nj; ++j) {
       in_hull(r[i], c[j]);
+      FUZZ_CHECK(t(r[i], c[j]) == t.at(i, j), "2-D lookup at a grid point is not the data value");
       if (i + 1 < r.size() && j + 1 < c.size()) {
-        FUZZ_CHECK(t(r[i], c[j]) == t.at(i, j), "2-D lookup at a grid point is not the data value");
         in_hull(r[i] + 0.5 * (r[i + 1] - r[i]), c[j] + 0.5 * (c[j + 1] - c[j]));
       }
     }
@@ -51,7 +47,7 @@ void check_table(const aerolpv::Table2D& t) {
                                  std::pair{r.front(), below}, std::pair{r.back(), above},
                                  std::pair{below, above}}) {
       const double v = t(rq, cq, &counter);
-      FUZZ_CHECK(v >= lo - tol && v <= hi + tol, "clamped 2-D lookup outside [min, max]");
+      FUZZ_CHECK(v >= lo && v <= hi, "clamped 2-D lookup outside [min, max]");
     }
     FUZZ_CHECK(counter.clamped == 5, "lookups beyond the edges are counted");
   }

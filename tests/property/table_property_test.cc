@@ -1,14 +1,13 @@
 // Property tests of the table lookups (tables/table.h): on random tables and
 // random points, 1-D linear and 2-D bilinear interpolation stay within the
-// convex hull [min, max] of the data and return the data at breakpoints;
-// lookups outside the breakpoints are counted and held at the edge.
+// convex hull [min, max] of the data exactly (no rounding allowance) and
+// return the data bit for bit at every breakpoint, the last included;
+// lookups outside the breakpoints are counted and held at the edge value.
 //
-// The lookup computes y0 + (y1 - y0) t, which is exact at t = 0 but not at
-// t = 1 and can leave [min, max] by a rounding error. So the enabled
-// properties allow 4 ulp of max|y| in the hull and beyond the last
-// breakpoint, and demand exactness at every breakpoint but the last; the
-// DISABLED_ properties state the exact versions, which fail until the lookup
-// interpolates with std::lerp semantics (docs/reliability.md, bug 2).
+// Before bug 2 was fixed (docs/reliability.md) the lookup computed
+// y0 + (y1 - y0) t, which is not y1 at t = 1 and could leave [min, max] by
+// an ulp; these properties found it. It now interpolates with std::lerp's
+// value (exact at both ends, monotone).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,12 +26,6 @@ using property::table_value;
 using property::uniform;
 
 constexpr int kPointsPerTable = 50;
-
-double rounding_tolerance(const std::vector<double>& y) {
-  double scale = 0.0;
-  for (double v : y) scale = std::max(scale, std::abs(v));
-  return 4 * std::numeric_limits<double>::epsilon() * scale;
-}
 
 struct Random1D {
   std::vector<double> x, y;
@@ -57,27 +50,25 @@ Random2D random_2d() {
   return t;
 }
 
-void check_1d_hull(bool strict) {
+void check_1d_hull() {
   const Random1D d = random_1d();
   const Table1D t = d.table();
   const auto [lo, hi] = std::minmax_element(d.y.begin(), d.y.end());
-  const double tol = strict ? 0.0 : rounding_tolerance(d.y);
   const double span = d.x.back() - d.x.front() + 1.0;
   for (int k = 0; k < kPointsPerTable; ++k) {
     const double xq = *uniform(d.x.front() - span, d.x.back() + span);
     const double v = t(xq);
-    RC_ASSERT(v >= *lo - tol);
-    RC_ASSERT(v <= *hi + tol);
+    RC_ASSERT(v >= *lo);
+    RC_ASSERT(v <= *hi);
   }
 }
 
-AEROLPV_PROP(PropertyTable, OneDimensionalLookupStaysInTheHullOfTheData, 1000, ()) { check_1d_hull(false); }
+AEROLPV_PROP(PropertyTable, OneDimensionalLookupStaysInTheHullOfTheData, 1000, ()) { check_1d_hull(); }
 
-AEROLPV_PROP(PropertyTable, OneDimensionalLookupIsExactAtEveryBreakpointButTheLast, 1000, ()) {
+AEROLPV_PROP(PropertyTable, OneDimensionalLookupIsExactAtEveryBreakpoint, 1000, ()) {
   const Random1D d = random_1d();
   const Table1D t = d.table();
-  for (std::size_t i = 0; i + 1 < d.x.size(); ++i) RC_ASSERT(t(d.x[i]) == d.y[i]);
-  RC_ASSERT(std::abs(t(d.x.back()) - d.y.back()) <= rounding_tolerance(d.y));
+  for (std::size_t i = 0; i < d.x.size(); ++i) RC_ASSERT(t(d.x[i]) == d.y[i]);
 }
 
 AEROLPV_PROP(PropertyTable, OneDimensionalLookupBeyondTheEndsIsHeldAndCounted, 1000, ()) {
@@ -87,7 +78,7 @@ AEROLPV_PROP(PropertyTable, OneDimensionalLookupBeyondTheEndsIsHeldAndCounted, 1
   const double below = d.x.front() - *uniform(1e-6, 1e3);
   const double above = d.x.back() + *uniform(1e-6, 1e3);
   RC_ASSERT(t(below, &counter) == d.y.front());
-  RC_ASSERT(std::abs(t(above, &counter) - d.y.back()) <= rounding_tolerance(d.y));
+  RC_ASSERT(t(above, &counter) == d.y.back());
   RC_ASSERT(counter.clamped == 2);
   RC_ASSERT(counter.first_table == "random");
   (void)t(d.x.front(), &counter);  // on the edge: not clamped
@@ -95,35 +86,30 @@ AEROLPV_PROP(PropertyTable, OneDimensionalLookupBeyondTheEndsIsHeldAndCounted, 1
   RC_ASSERT(counter.clamped == 2);
 }
 
-void check_2d_hull(bool strict) {
+void check_2d_hull() {
   const Random2D d = random_2d();
   const Table2D t = d.table();
   const auto [lo, hi] = std::minmax_element(d.z.begin(), d.z.end());
-  const double tol = strict ? 0.0 : 2 * rounding_tolerance(d.z);
   const double rs = d.r.back() - d.r.front() + 1.0, cs = d.c.back() - d.c.front() + 1.0;
   for (int k = 0; k < kPointsPerTable; ++k) {
     const double rq = *uniform(d.r.front() - rs, d.r.back() + rs);
     const double cq = *uniform(d.c.front() - cs, d.c.back() + cs);
     const double v = t(rq, cq);
-    RC_ASSERT(v >= *lo - tol);
-    RC_ASSERT(v <= *hi + tol);
+    RC_ASSERT(v >= *lo);
+    RC_ASSERT(v <= *hi);
   }
 }
 
-AEROLPV_PROP(PropertyTable, BilinearLookupStaysInTheHullOfTheData, 1000, ()) { check_2d_hull(false); }
+AEROLPV_PROP(PropertyTable, BilinearLookupStaysInTheHullOfTheData, 1000, ()) { check_2d_hull(); }
 
-AEROLPV_PROP(PropertyTable, BilinearLookupIsExactAtGridPointsOffTheLastRowAndColumn, 1000, ()) {
+AEROLPV_PROP(PropertyTable, BilinearLookupIsExactAtEveryGridPoint, 1000, ()) {
   const Random2D d = random_2d();
   const Table2D t = d.table();
   for (std::size_t i = 0; i < d.r.size(); ++i) {
-    for (std::size_t j = 0; j < d.c.size(); ++j) {
-      if (i + 1 < d.r.size() && j + 1 < d.c.size()) {
-        RC_ASSERT(t(d.r[i], d.c[j]) == t.at(i, j));
-      } else {
-        RC_ASSERT(std::abs(t(d.r[i], d.c[j]) - t.at(i, j)) <= 2 * rounding_tolerance(d.z));
-      }
-    }
+    for (std::size_t j = 0; j < d.c.size(); ++j) RC_ASSERT(t(d.r[i], d.c[j]) == t.at(i, j));
   }
+  // Beyond the corner: the corner value, held.
+  RC_ASSERT(t(d.r.back() + 1.0, d.c.back() + 1.0) == t.at(d.r.size() - 1, d.c.size() - 1));
 }
 
 AEROLPV_PROP(PropertyTable, BilinearLookupBeyondTheEdgesIsCounted, 1000, ()) {
@@ -135,24 +121,6 @@ AEROLPV_PROP(PropertyTable, BilinearLookupBeyondTheEdgesIsCounted, 1000, ()) {
   RC_ASSERT(counter.clamped == 2);
   (void)t(d.r.back(), d.c.front(), &counter);
   RC_ASSERT(counter.clamped == 2);
-}
-
-// The exact versions (bug 2, docs/reliability.md): enable with the fix.
-AEROLPV_PROP(PropertyTable, DISABLED_OneDimensionalLookupIsExactAtEveryBreakpointAndHeldExactly, 1000, ()) {
-  const Random1D d = random_1d();
-  const Table1D t = d.table();
-  for (std::size_t i = 0; i < d.x.size(); ++i) RC_ASSERT(t(d.x[i]) == d.y[i]);
-  RC_ASSERT(t(d.x.back() + 1.0) == d.y.back());
-  check_1d_hull(true);
-}
-
-AEROLPV_PROP(PropertyTable, DISABLED_BilinearLookupIsExactAtEveryGridPointAndInTheHull, 1000, ()) {
-  const Random2D d = random_2d();
-  const Table2D t = d.table();
-  for (std::size_t i = 0; i < d.r.size(); ++i) {
-    for (std::size_t j = 0; j < d.c.size(); ++j) RC_ASSERT(t(d.r[i], d.c[j]) == t.at(i, j));
-  }
-  check_2d_hull(true);
 }
 
 }  // namespace

@@ -22,6 +22,10 @@ mkdata field; sed -i 's/"wing_area_ft2": 5500.0/"wing_area_ft2": -5500.0/' "$W/f
 mkdata table; mkdir -p "$W/table/b747/t2"
 sed -e 's/^0.30,/0.00,/' "$REPO/data/b747/tables/CL_alphadot_mach.csv" >"$W/table/b747/t2/bad.csv"
 sed -i 's#"tables/CL_alphadot_mach.csv"#"t2/bad.csv"#' "$W/table/b747/aircraft.json"
+mkdata overflow; sed -i 's/"wing_area_ft2": 5500.0/"wing_area_ft2": 1e400/' "$W/overflow/b747/aircraft.json"
+mkdata fifo; mkfifo "$W/fifo/b747/fifo.csv"; sed -i 's#"tables/CL_q_mach_alt.csv"#"fifo.csv"#' "$W/fifo/b747/aircraft.json"
+mkdata zero; ln -s /dev/zero "$W/zero/b747/zero.csv"; sed -i 's#"tables/CL_q_mach_alt.csv"#"zero.csv"#' "$W/zero/b747/aircraft.json"
+mkfifo "$W/series_fifo.csv"
 mkdata unit; sed -i 's#"tables/CL_alphadot_mach.csv"#"tables/CL_q_cg_factor.csv"#' "$W/unit/b747/aircraft.json"
 printf 'time_s,value\n0,0\n2,1\n1,0\n' >"$W/series_bad.csv"
 printf 'time_s,value\n0,0\n2,x\n' >"$W/series_nan.csv"
@@ -42,7 +46,7 @@ row() {  # row CLASS EXPECT_FILE ARGS...   (ENV=... before the class: row_env)
   local cmd="${ROW_ENV:+$ROW_ENV }aerolpv $*"
   cmd=${cmd//$W/\$TMP}; err=${err//$W/\$TMP}; out=${out//$W/\$TMP}
   if [ -z "$err" ]; then err="(stdout) ${out:0:200}"; fi
-  printf '| %s | `%s` | %s | %s | %s |\n' "$class" "${cmd//|/\\|}" "$err" "$code" "$left"
+  printf '| %s | `%s` | %s | %s | %s |\n' "$class" "${cmd//|/\\|}" "$err" "$code" "$left" | LC_ALL=C sed 's/\xff/\\xff/g'  # the non-UTF-8 name, readable
 }
 
 echo '| input class | example | what the CLI prints (stderr) | exit | output file left |'
@@ -81,7 +85,21 @@ row "aircraft.json syntax error" - trim $P --data-dir "$W/syntax"
 row "aircraft.json field out of range" - trim $P --data-dir "$W/field"
 row "table breakpoints not increasing" - trim $P --data-dir "$W/table"
 row "table in the wrong unit (header)" - trim $P --data-dir "$W/unit"
+row "aircraft.json number overflows a double" - trim $P --data-dir "$W/overflow"
+row "a table that is a FIFO" - trim $P --data-dir "$W/fifo"
+row "a table that is /dev/zero (symlink)" - trim $P --data-dir "$W/zero"
+row "input CSV that is a FIFO" x.csv simulate $P --input elevator=csv:series_fifo.csv --out x.csv
 row "absurd input (DOPRI5)" x.csv simulate $P --input thrust=step:1:1e300 --duration 10 --out x.csv
 row "absurd input (RK4)" x.csv simulate $P --input thrust=step:1:1e300 --integrator rk4 --duration 10 --out x.csv
 row "lookups outside the data" x.csv simulate $P --input elevator=step:1:-20 --duration 60 --out x.csv
+row "re-trim fails along the run (default: continue)" x.csv simulate $P --model jacobian --input elevator=step:1:-20 --duration 60 --out x.csv
+row "re-trim fails along the run, --on-trim-failure stop" x.csv simulate $P --model jacobian --on-trim-failure stop --input elevator=step:1:-20 --duration 60 --out x.csv
+row "unknown model" x.csv simulate $P --model lpv --out x.csv
+row "grid range step <= 0" x.csv trim-map --alpha 0:8:0 --out x.csv --no-progress
+row "grid range start > stop" x.csv trim-map --alpha 8:0:1 --out x.csv --no-progress
+row "grid range too many points" x.csv trim-map --alpha 0:8:1e-6 --out x.csv --no-progress
+row "grid list not increasing" x.csv trim-map --speed 200,180 --out x.csv --no-progress
+row "altitude list (documented form)" x.csv trim-map --alpha 2:3:1 --speed 200:210:10 --altitude 6000,9000 --out x.csv --no-progress
 row "non-UTF-8 output name with --json" "bad$(printf '\xff').csv" simulate $P --duration 1 --out "bad$(printf '\xff').csv" --json
+row "quote and ; in the output name, with --plot" "x';touch INJECTED;'.csv" trim-map --alpha 2:3:1 --speed 200:210:10 --out "x';touch INJECTED;'.csv" --plot p.png --no-progress
+if [ -e INJECTED ]; then echo "bad_input_table: a file name was run as a shell command" >&2; exit 1; fi

@@ -142,7 +142,7 @@ TEST(ReliabilityFuzzRegressions, AircraftJsonEdgeCasesThrowDataError) {
 // src/aircraft/aircraft_loader.cc does not catch (it catches only
 // json::parse_error), so the CLI ends with "internal error" and exit code 3
 // instead of a data error naming the file. Fix: catch json::exception there.
-TEST(ReliabilityFuzzRegressions, DISABLED_AircraftJsonNumberOverflowIsADataError) {
+TEST(ReliabilityFuzzRegressions, AircraftJsonNumberOverflowIsADataError) {
   ScratchDir dir("fuzz_overflow");
   const fs::path data = fs::path(AEROLPV_TEST_DATA_DIR) / "b747";
   for (const char* sub : {"tables", "engine", "corrections"}) fs::create_directory_symlink(data / sub, dir / sub);

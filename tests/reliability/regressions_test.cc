@@ -1,8 +1,7 @@
 // Regression tests of the bugs found by the hardening work (sanitizers,
 // fuzzing, property tests, bad-input runs; docs/reliability.md, "Bugs
-// found"). A test named DISABLED_* documents a bug whose fix is in a file
-// owned by someone else: it fails until the fix is in, then the DISABLED_
-// prefix is to be removed.
+// found"). Each failed on the code before its fix. The comments describe
+// the bug as it was.
 #include <sys/stat.h>
 
 #include <chrono>
@@ -29,7 +28,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // end(), the segment index is n - 1 and the lookup reads values_[n] (one past
 // the end). NaN reaches the tables inside an integrator step whose stages
 // went non-finite (DOPRI5 and RK4 only check after the whole step).
-TEST(ReliabilityRegressions, DISABLED_TableLookupAtNaNStaysInBounds) {
+TEST(ReliabilityRegressions, TableLookupAtNaNStaysInBounds) {
   const Table1D t("t", Axis{"x", {0.0, 1.0, 2.0}}, {10.0, 20.0, 30.0});
   const double v = t(kNaN);
   EXPECT_TRUE(std::isnan(v)) << v;
@@ -43,7 +42,7 @@ TEST(ReliabilityRegressions, DISABLED_TableLookupAtNaNStaysInBounds) {
 // the tables (ASan: heap-buffer-overflow at table.h:64 from
 // aero_coefficients.h:71). The run must end as non_finite_state, exit 1,
 // with no sanitizer report (run by scripts/test_sanitizers.sh).
-TEST(ReliabilityRegressions, DISABLED_AbsurdInputWithRk4EndsAsNonFiniteWithoutAnOutOfBoundsRead) {
+TEST(ReliabilityRegressions, AbsurdInputWithRk4EndsAsNonFiniteWithoutAnOutOfBoundsRead) {
   ScratchDir dir("absurd_rk4");
   const CliResult r = run_cli({"simulate", "--alpha", "2.29", "--speed", "203", "--altitude", "7000",
                                "--input", "thrust=step:1:1e300", "--integrator", "rk4", "--duration",
@@ -60,7 +59,7 @@ TEST(ReliabilityRegressions, DISABLED_AbsurdInputWithRk4EndsAsNonFiniteWithoutAn
 // so the value at the last breakpoint and every lookup beyond it differ from
 // the data (here 0 instead of 1e-17; -0.0099999999999999985 instead of
 // -0.01), and it can leave [min, max] of the data by an ulp.
-TEST(ReliabilityRegressions, DISABLED_TableLookupIsExactAtTheLastBreakpointAndBeyond) {
+TEST(ReliabilityRegressions, TableLookupIsExactAtTheLastBreakpointAndBeyond) {
   const Table1D a("a", Axis{"x", {0.0, 1.0}}, {1.0, 1e-17});
   EXPECT_EQ(a(1.0), 1e-17);
   EXPECT_EQ(a(5.0), 1e-17);
@@ -85,7 +84,7 @@ TEST(ReliabilityRegressions, PlusMinusSignIsRejectedEverywhere) {
 // Bug 4 (bad-input runs): `simulate --json` with an --out path that is not
 // UTF-8 (legal on Linux) writes the CSV, then nlohmann::json::dump() throws
 // type_error 316 and the CLI ends with "internal error" and exit code 3.
-TEST(ReliabilityRegressions, DISABLED_SimulateJsonWithANonUtf8OutPath) {
+TEST(ReliabilityRegressions, SimulateJsonWithANonUtf8OutPath) {
   ScratchDir dir("utf8");
   const CliResult r = run_cli({"simulate", "--alpha", "2.29", "--speed", "203", "--altitude", "7000",
                                "--duration", "1", "--out", "bad\xff.csv", "--json"},
@@ -102,7 +101,7 @@ TEST(ReliabilityRegressions, DISABLED_SimulateJsonWithANonUtf8OutPath) {
 // ("internal error", exit 3) or the OOM killer, a FIFO blocks forever, and
 // SIGINT/SIGTERM do not stop it (the handler only sets the flag polled by
 // the integrator loop).
-TEST(ReliabilityRegressions, DISABLED_ATableThatIsAFifoIsRejected) {
+TEST(ReliabilityRegressions, ATableThatIsAFifoIsRejected) {
   ScratchDir dir("fifo");
   const fs::path data = fs::path(AEROLPV_TEST_DATA_DIR) / "b747";
   fs::create_directories(dir / "b747");
@@ -126,7 +125,7 @@ TEST(ReliabilityRegressions, DISABLED_ATableThatIsAFifoIsRejected) {
 // --out and --plot paths in single quotes without escaping them
 // (apps/aerolpv/cmd_trim_map.cc, std::system), so a quote in a file name
 // runs the rest as shell code. Here the name would create INJECTED.
-TEST(ReliabilityRegressions, DISABLED_TrimMapPlotPathIsNotPassedThroughAShell) {
+TEST(ReliabilityRegressions, TrimMapPlotPathIsNotPassedThroughAShell) {
   ScratchDir dir("inject");
   (void)run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", "7000", "--out",
                  "x';touch INJECTED;'.csv", "--plot", "p.png", "--no-progress"},
@@ -137,7 +136,7 @@ TEST(ReliabilityRegressions, DISABLED_TrimMapPlotPathIsNotPassedThroughAShell) {
 // Bug 8 (determinism test): `trim-map --altitude 6000,9000` (the list form of
 // grid_range.h) is rejected: cmd_trim_map.cc turns a value without ':' into
 // "h:h:1", here "6000,9000:6000,9000:1". parse_range(h) alone accepts all forms.
-TEST(ReliabilityRegressions, DISABLED_TrimMapAcceptsAnAltitudeList) {
+TEST(ReliabilityRegressions, TrimMapAcceptsAnAltitudeList) {
   ScratchDir dir("altlist");
   const CliResult r = run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude",
                                "6000,9000", "--out", "x.csv", "--no-progress"},

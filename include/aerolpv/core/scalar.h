@@ -44,6 +44,15 @@ double value_of(const Eigen::AutoDiffScalar<D>& x) {
   return x.value();
 }
 
+/// Sets the plain value of a scalar and leaves its derivatives alone (used
+/// where the value is computed more exactly than the derivative's formula
+/// gives it, e.g. the table interpolation).
+inline void set_value(double& x, double v) { x = v; }
+template <class D>
+void set_value(Eigen::AutoDiffScalar<D>& x, double v) {
+  x.value() = v;
+}
+
 /// Converts a double to the scalar type `T` (a constant: zero derivatives).
 template <class T>
 T make_constant(double v) {

@@ -12,7 +12,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "aerolpv/core/scalar.h"
@@ -47,6 +49,10 @@ struct Axis {
   Segment find(double x) const {
     const int n = static_cast<int>(breakpoints.size());
     if (n < 2) return {0, x < breakpoints.front(), x > breakpoints.front()};
+    // NaN fails every comparison below (std::upper_bound would return end()
+    // and the segment would be n - 1, one past the data): segment 0, and
+    // the weight and the value come out NaN.
+    if (x != x) return {0, false, false};
     if (x <= breakpoints.front()) return {0, x < breakpoints.front(), false};
     if (x >= breakpoints.back()) return {n - 2, false, x > breakpoints.back()};
     const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), x);
@@ -65,6 +71,24 @@ T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
   const double x0 = axis.breakpoints[static_cast<size_t>(s.index)];
   const double x1 = axis.breakpoints[static_cast<size_t>(s.index) + 1];
   return (x - x0) / (x1 - x0);
+}
+
+/// std::lerp on values: exact at t = 0 and t = 1, monotone, inside [a, b]
+/// for t in [0, 1]; NaN in, NaN out.
+inline double lerp_value(double a, double b, double t) { return t == t ? std::lerp(a, b, t) : t; }
+
+/// a + (b - a) t with the value of std::lerp (exact at the breakpoints, so a
+/// lookup at the last breakpoint or beyond returns the data) and, for AD
+/// scalars, the derivative of the segment, (b - a)' t + (b - a) t' + a'.
+template <class A, class T>
+T lerp(const A& a, const A& b, const T& t) {
+  if constexpr (std::is_same_v<T, double>) {
+    return lerp_value(a, b, t);
+  } else {
+    T r = a + (b - a) * t;
+    set_value(r, lerp_value(value_of(a), value_of(b), value_of(t)));
+    return r;
+  }
 }
 }  // namespace detail
 
@@ -87,7 +111,7 @@ class Table1D {
     const T t = detail::segment_weight(x_, s, x);
     const double y0 = values_[static_cast<size_t>(s.index)];
     const double y1 = values_[static_cast<size_t>(s.index) + 1];
-    return y0 + (y1 - y0) * t;
+    return detail::lerp(y0, y1, t);
   }
 
  private:
@@ -124,9 +148,9 @@ class Table2D {
     const size_t i1 = rows_.breakpoints.size() > 1 ? i0 + 1 : i0;
     const size_t j1 = cols_.breakpoints.size() > 1 ? j0 + 1 : j0;
     const double z00 = at(i0, j0), z01 = at(i0, j1), z10 = at(i1, j0), z11 = at(i1, j1);
-    const T z0 = z00 + (z01 - z00) * tc;
-    const T z1 = z10 + (z11 - z10) * tc;
-    return z0 + (z1 - z0) * tr;
+    const T z0 = detail::lerp(z00, z01, tc);
+    const T z1 = detail::lerp(z10, z11, tc);
+    return detail::lerp(z0, z1, tr);
   }
 
  private:

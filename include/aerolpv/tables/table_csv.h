@@ -11,6 +11,7 @@
 /// and every value finite. Every error names the file and line.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -39,7 +40,13 @@ Table1D read_table1d_csv(const std::filesystem::path& path, const std::string& t
 Table2D read_table2d_csv(const std::filesystem::path& path, const std::string& table_name,
                          const std::string& expected_row, const std::string& expected_col);
 
-/// Reads a whole text file. @throws DataError naming the path if it cannot.
+/// Largest data file read_text_file accepts (64 MiB; the largest B747 table
+/// is a few kB).
+inline constexpr std::uintmax_t kMaxTextFileBytes = 64ull << 20;
+
+/// Reads a whole text file. @throws DataError naming the path if it does not
+/// exist, is not a regular file (a FIFO, a device, a directory), is larger
+/// than kMaxTextFileBytes or cannot be read.
 std::string read_text_file(const std::filesystem::path& path);
 
 }  // namespace aerolpv

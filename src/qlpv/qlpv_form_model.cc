@@ -1,11 +1,13 @@
 #include "aerolpv/qlpv/qlpv_form_model.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "aerolpv/aero/aero_coefficients.h"
 #include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/model/longitudinal_dynamics.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
@@ -17,51 +19,59 @@ namespace {
 
 using qlpv_internal::Tangent;
 
-/// The lift closed form of model/longitudinal_dynamics.h (alpha-dot and load
-/// factor terms solved exactly), for any scalar S:
-///   alpha' = P - Q CL,  CL = (CL_static + dCL/dalphadot P) / (1 + dCL/dalphadot Q - dCL/dnz qS/(m g)).
-template <class S>
-struct Lift {
-  S cl;
-  S alpha_dot;
-  S nz;
+/// (27-28): cos and sin of theta affine in dtheta = theta - theta_eq; the
+/// flight-path terms are cos(theta - alpha), sin(theta - alpha) expanded with
+/// them. Everything else in the equations of motion is exact
+/// (model/longitudinal_dynamics.h, longitudinal_derivatives_with).
+struct Eq27Attitude {
+  double theta_eq;
+  template <class T>
+  AttitudeTerms<T> operator()(const T& theta, const T& alpha) const {
+    using std::cos;
+    using std::sin;
+    const T dth = theta - theta_eq;
+    const T cth = std::cos(theta_eq) - std::sin(theta_eq) * dth;
+    const T sth = std::sin(theta_eq) + std::cos(theta_eq) * dth;
+    const T ca = cos(alpha), sa = sin(alpha);
+    return {cth, sth, cth * ca + sth * sa, sth * ca - cth * sa};
+  }
 };
 
-template <class S>
-Lift<S> solve_lift(const AircraftParams& p, const AeroTerms<S>& at, const S& q, const S& speed,
-                   const S& qs, const S& sa, const S& ca, const S& thrust_total,
-                   const S& cos_gamma) {
-  const double g = units::kStandardGravity;
-  const double m = p.mass_kg;
-  const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
-  const S big_p = q + (-thrust_total * (sa * ceps + ca * seps) + m * g * cos_gamma) / (m * speed);
-  const S big_q = qs / (m * speed);
-  const S cl = (at.cl_static + at.dcl_dalphadot * big_p) /
-               (1.0 + at.dcl_dalphadot * big_q - at.dcl_dnz * qs / (m * g));
-  return {cl, big_p - big_q * cl, qs * cl / (m * g)};
-}
-
-/// The eq. (29-30) drag: CD at q_eq and dCD/dq there, as one dual number
-/// (value, derivative) computed by pushing q = q_eq + 1 * epsilon through the
-/// lift build-up and the drag table.
+/// (29-30): the drag at q_eq and its q-derivative there, as one dual number
+/// (value, derivative), computed by pushing q = q_eq + 1 epsilon through the
+/// same lift build-up (aero_terms, solve_lift) and drag tables as the
+/// nonlinear model; every other argument is held.
 template <class T>
-Tangent<T> drag_at_q_eq(const Aircraft& ac, const AeroOptions& opt, const T& alpha,
-                        const T& speed, const T& altitude, const T& mach, const T& qs,
-                        const T& sa, const T& ca, const T& thrust_total, const T& cos_gamma,
-                        const InputVector<T>& u, double q_eq, LookupCounter* counter) {
+Tangent<T> drag_at_q_eq(const DragContext<T>& c, double q_eq, LookupCounter* counter) {
   using D = Tangent<T>;
   using qlpv_internal::constant;
+  const AeroCondition<T>& k = c.condition;
   const D q(make_constant<T>(q_eq), make_constant<T>(1.0));
-  const AeroCondition<D> cond{constant(alpha), q, constant(speed), constant(altitude),
-                              constant(mach), constant<T>(u(InputIndex::kElevator)),
-                              constant<T>(u(InputIndex::kStabilizer))};
-  const AeroTerms<D> at = aero_terms(ac, opt, cond, nullptr);
-  const Lift<D> lift = solve_lift<D>(ac.params, at, q, constant(speed), constant(qs), constant(sa),
-                                     constant(ca), constant(thrust_total), constant(cos_gamma));
+  const AeroCondition<D> cond{constant(k.alpha_rad), q, constant(k.speed_m_s), constant(k.altitude_m),
+                              constant(k.mach), constant(k.elevator_rad), constant(k.stabilizer_rad)};
+  const AeroTerms<D> at = aero_terms(c.aircraft, c.options, cond, nullptr);
+  const LiftSolution<D> lift =
+      solve_lift<D>(c.aircraft.params, at, q, cond.speed_m_s, constant(c.qs), constant(c.sin_alpha),
+                    constant(c.cos_alpha), constant(c.thrust_total), constant(c.cos_gamma));
   const D cl_star = lift.cl - at.cl_controls;
-  return drag_coefficient(ac, opt, cl_star, constant(mach), constant(alpha),
-                          constant<T>(u(InputIndex::kStabilizer)), counter);
+  return drag_coefficient(c.aircraft, c.options, cl_star, cond.mach, cond.alpha_rad, cond.stabilizer_rad,
+                          counter);
 }
+
+/// CD(q_eq) + dCD/dq|_{q_eq} (q - q_eq), keeping the two parts when asked.
+struct Eq29Drag {
+  double q_eq;
+  QlpvFormDrag* parts = nullptr;  ///< receives the parts (double only)
+  template <class T>
+  T operator()(const DragContext<T>& c, LookupCounter* counter) const {
+    const Tangent<T> cd_eq = drag_at_q_eq<T>(c, q_eq, counter);
+    const T cd = cd_eq.v + cd_eq.d * (c.condition.q_rad_s - q_eq);
+    if constexpr (std::is_same_v<T, double>) {
+      if (parts) *parts = {cd, cd_eq.v, cd_eq.d};
+    }
+    return cd;
+  }
+};
 
 }  // namespace
 
@@ -69,61 +79,7 @@ template <class T>
 StateVector<T> qlpv_form_derivatives(const Aircraft& ac, const AeroOptions& opt,
                                      const StateVector<T>& x, const InputVector<T>& u,
                                      double theta_eq, double q_eq, LookupCounter* counter) {
-  using std::cos;
-  using std::sin;
-  using S = StateIndex;
-  using I = InputIndex;
-  const AircraftParams& p = ac.params;
-  const double g = units::kStandardGravity;
-  const double m = p.mass_kg;
-
-  const T& alpha = x(S::kAlpha);
-  const T& q = x(S::kPitchRate);
-  const T& speed = x(S::kSpeed);
-  const T& theta = x(S::kPitch);
-  const T& altitude = x(S::kAltitude);
-
-  const AtmosphereState<T> atm = isa(altitude);
-  const T qbar = 0.5 * atm.density_kg_m3 * speed * speed;
-  const T mach = speed / atm.speed_of_sound_m_s;
-  const T qs = qbar * p.wing_area_m2;
-  const T ca = cos(alpha), sa = sin(alpha);
-  const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
-  const T thrust_total = static_cast<double>(p.engines) * u(I::kThrust);
-
-  // (27-28): cos/sin theta affine in dth = theta - theta_eq.
-  const T dth = theta - theta_eq;
-  const T cth = std::cos(theta_eq) - std::sin(theta_eq) * dth;
-  const T sth = std::sin(theta_eq) + std::cos(theta_eq) * dth;
-  // cos(theta - alpha) and sin(theta - alpha) expanded, then (27-28) inserted.
-  const T cos_gamma = cth * ca + sth * sa;
-  const T sin_gamma = sth * ca - cth * sa;
-
-  // Lift and moment terms: exact in q.
-  const AeroCondition<T> cond{alpha, q, speed, altitude, mach, u(I::kElevator), u(I::kStabilizer)};
-  const AeroTerms<T> at = aero_terms(ac, opt, cond, counter);
-  const Lift<T> lift = solve_lift<T>(p, at, q, speed, qs, sa, ca, thrust_total, cos_gamma);
-
-  // (29-30): drag linear in q about q_eq.
-  const Tangent<T> cd_eq = drag_at_q_eq<T>(ac, opt, alpha, speed, altitude, mach, qs, sa, ca,
-                                           thrust_total, cos_gamma, u, q_eq, counter);
-  const T cd = cd_eq.v + cd_eq.d * (q - q_eq);
-
-  const T& cl = lift.cl;
-  const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * sth;
-  const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * cth;
-  const T cn = cl * ca + cd * sa;
-  const T cm_ref = at.cm_static + at.dcm_dalphadot * lift.alpha_dot + at.dcm_dnz * lift.nz;
-  const T cm_aero = cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
-  const T my = qs * p.mean_chord_m * cm_aero + thrust_total * p.thrust_arm_m;
-
-  StateVector<T> xdot;
-  xdot(S::kAlpha) = (-fx * sa + fz * ca) / (m * speed) + q;
-  xdot(S::kPitchRate) = my / p.iyy_kg_m2;
-  xdot(S::kSpeed) = (fx * ca + fz * sa) / m;
-  xdot(S::kPitch) = q;
-  xdot(S::kAltitude) = speed * sin_gamma;
-  return xdot;
+  return longitudinal_derivatives_with(ac, opt, x, u, Eq27Attitude{theta_eq}, Eq29Drag{q_eq}, counter);
 }
 
 template StateVector<double> qlpv_form_derivatives<double>(const Aircraft&, const AeroOptions&,
@@ -145,21 +101,9 @@ template StateVector<AutoDiffN<8>> qlpv_form_derivatives<AutoDiffN<8>>(
 
 QlpvFormDrag qlpv_form_drag(const Aircraft& ac, const AeroOptions& opt, const StateVectord& x,
                             const InputVectord& u, double theta_eq, double q_eq) {
-  const AircraftParams& p = ac.params;
-  const double alpha = x(StateIndex::kAlpha), speed = x(StateIndex::kSpeed);
-  const double altitude = x(StateIndex::kAltitude);
-  const AtmosphereState<double> atm = isa(altitude);
-  const double qs = 0.5 * atm.density_kg_m3 * speed * speed * p.wing_area_m2;
-  const double mach = speed / atm.speed_of_sound_m_s;
-  const double dth = x(StateIndex::kPitch) - theta_eq;
-  const double cth = std::cos(theta_eq) - std::sin(theta_eq) * dth;
-  const double sth = std::sin(theta_eq) + std::cos(theta_eq) * dth;
-  const double cos_gamma = cth * std::cos(alpha) + sth * std::sin(alpha);
-  const double thrust_total = static_cast<double>(p.engines) * u(InputIndex::kThrust);
-  const Tangent<double> d =
-      drag_at_q_eq<double>(ac, opt, alpha, speed, altitude, mach, qs, std::sin(alpha),
-                           std::cos(alpha), thrust_total, cos_gamma, u, q_eq, nullptr);
-  return {d.v + d.d * (x(StateIndex::kPitchRate) - q_eq), d.v, d.d};
+  QlpvFormDrag parts;
+  (void)longitudinal_derivatives_with(ac, opt, x, u, Eq27Attitude{theta_eq}, Eq29Drag{q_eq, &parts});
+  return parts;
 }
 
 ModelJacobians qlpv_form_jacobians(const Aircraft& ac, const AeroOptions& opt,

@@ -43,15 +43,89 @@ struct FlightQuantities {
   T density_kg_m3;
 };
 
-/// State derivative `xdot = f(x, u)` of the nonlinear model.
-/// `x` in SI (see state.h), `u` absolute controls (rad, rad, N per engine).
-/// Lookups outside the data range are counted in `counter`; `quantities`
-/// (optional) receives the derived quantities.
+/// cos and sin of the pitch attitude theta and of the flight-path angle
+/// gamma = theta - alpha, as the equations of motion use them.
 template <class T>
-StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& opt,
-                                        const StateVector<T>& x, const InputVector<T>& u,
-                                        LookupCounter* counter = nullptr,
-                                        FlightQuantities<T>* quantities = nullptr) {
+struct AttitudeTerms {
+  T cos_theta;
+  T sin_theta;
+  T cos_gamma;
+  T sin_gamma;
+};
+
+/// The exact attitude terms (the nonlinear model).
+struct ExactAttitude {
+  template <class T>
+  AttitudeTerms<T> operator()(const T& theta, const T& alpha) const {
+    using std::cos;
+    using std::sin;
+    const T gamma = theta - alpha;
+    return {cos(theta), sin(theta), cos(gamma), sin(gamma)};
+  }
+};
+
+/// The lift of the closed-form alpha-dot / load-factor loop (docs/model.md):
+///
+///     alpha' = P - Q CL,   P = q + (-N T sin(a + eps) + m g cos(gamma)) / (m V),   Q = qbar S / (m V)
+///     CL = (CL_static + dCL/dalphadot P) / (1 + dCL/dalphadot Q - dCL/dnz qbar S / (m g))
+///     n_z = qbar S CL / (m g)
+template <class T>
+struct LiftSolution {
+  T cl;
+  T alpha_dot_rad_s;
+  T load_factor;
+};
+
+template <class T>
+LiftSolution<T> solve_lift(const AircraftParams& p, const AeroTerms<T>& at, const T& q, const T& speed,
+                           const T& qs, const T& sin_alpha, const T& cos_alpha, const T& thrust_total,
+                           const T& cos_gamma) {
+  const double g = units::kStandardGravity;
+  const double m = p.mass_kg;
+  const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
+  const T big_p = q + (-thrust_total * (sin_alpha * ceps + cos_alpha * seps) + m * g * cos_gamma) / (m * speed);
+  const T big_q = qs / (m * speed);
+  const T cl = (at.cl_static + at.dcl_dalphadot * big_p) /
+               (1.0 + at.dcl_dalphadot * big_q - at.dcl_dnz * qs / (m * g));
+  return {cl, big_p - big_q * cl, qs * cl / (m * g)};
+}
+
+/// What the drag model is given: the flight condition and the quantities the
+/// equations of motion have computed before the drag.
+template <class T>
+struct DragContext {
+  const Aircraft& aircraft;
+  const AeroOptions& options;
+  const AeroCondition<T>& condition;
+  const T& qs;            ///< qbar S, N
+  const T& sin_alpha;
+  const T& cos_alpha;
+  const T& thrust_total;  ///< N (all engines)
+  const T& cos_gamma;     ///< as given by the attitude terms
+  const T& cl_star;       ///< lift without the control terms (the drag-table argument)
+};
+
+/// The exact drag (the nonlinear model): the drag tables at CL_star.
+struct ExactDrag {
+  template <class T>
+  T operator()(const DragContext<T>& c, LookupCounter* counter) const {
+    return drag_coefficient(c.aircraft, c.options, c.cl_star, c.condition.mach, c.condition.alpha_rad,
+                            c.condition.stabilizer_rad, counter);
+  }
+};
+
+/// The equations of motion (eqs. 14-22) with the two places where the
+/// quasi-LPV form of eqs. (27-31) approximates them passed in:
+/// `attitude(theta, alpha)` gives the AttitudeTerms and `drag(context,
+/// counter)` the drag coefficient. With ExactAttitude and ExactDrag this is
+/// the nonlinear model (longitudinal_derivatives); qlpv/qlpv_form_model.cc
+/// passes the eq. (27-30) approximations. Every other term is this code.
+template <class T, class AttitudeFn, class DragFn>
+StateVector<T> longitudinal_derivatives_with(const Aircraft& ac, const AeroOptions& opt,
+                                             const StateVector<T>& x, const InputVector<T>& u,
+                                             const AttitudeFn& attitude, const DragFn& drag,
+                                             LookupCounter* counter = nullptr,
+                                             FlightQuantities<T>* quantities = nullptr) {
   using std::cos;
   using std::sin;
   using S = StateIndex;
@@ -72,7 +146,7 @@ StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& o
   const T mach = speed / atm.speed_of_sound_m_s;
   const T qs = qbar * p.wing_area_m2;
   const T ca = cos(alpha), sa = sin(alpha);
-  const T cth = cos(theta), sth = sin(theta);
+  const AttitudeTerms<T> att = attitude(theta, alpha);
   const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
   const T thrust_total = static_cast<double>(p.engines) * thrust;
 
@@ -81,21 +155,16 @@ StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& o
 
   // alpha' = P - Q CL (eq. 15 with the aerodynamic part written via CL);
   // CL = CL_static + dCL/dalphadot alpha' + dCL/dnz n_z, n_z = qS CL / (m g).
-  const T gamma = theta - alpha;
-  const T big_p = q + (-thrust_total * (sa * ceps + ca * seps) + m * g * cos(gamma)) / (m * speed);
-  const T big_q = qs / (m * speed);
-  const T cl = (at.cl_static + at.dcl_dalphadot * big_p) /
-               (1.0 + at.dcl_dalphadot * big_q - at.dcl_dnz * qs / (m * g));
-  const T alpha_dot = big_p - big_q * cl;
-  const T nz = qs * cl / (m * g);
+  const LiftSolution<T> lift = solve_lift(p, at, q, speed, qs, sa, ca, thrust_total, att.cos_gamma);
+  const T& cl = lift.cl;
   const T cl_star = cl - at.cl_controls;
-  const T cd = drag_coefficient(ac, opt, cl_star, mach, alpha, u(I::kStabilizer), counter);
+  const T cd = drag(DragContext<T>{ac, opt, cond, qs, sa, ca, thrust_total, att.cos_gamma, cl_star}, counter);
 
-  const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * sth;
-  const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * cth;
+  const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * att.sin_theta;
+  const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * att.cos_theta;
 
   const T cn = cl * ca + cd * sa;
-  const T cm_ref = at.cm_static + at.dcm_dalphadot * alpha_dot + at.dcm_dnz * nz;
+  const T cm_ref = at.cm_static + at.dcm_dalphadot * lift.alpha_dot_rad_s + at.dcm_dnz * lift.load_factor;
   const T cm_aero = cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
   const T my = qs * p.mean_chord_m * cm_aero + thrust_total * p.thrust_arm_m;
 
@@ -104,7 +173,7 @@ StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& o
   xdot(S::kPitchRate) = my / p.iyy_kg_m2;
   xdot(S::kSpeed) = (fx * ca + fz * sa) / m;
   xdot(S::kPitch) = q;
-  xdot(S::kAltitude) = speed * sin(gamma);
+  xdot(S::kAltitude) = speed * att.sin_gamma;
 
   if (quantities) {
     quantities->mach = mach;
@@ -113,12 +182,24 @@ StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& o
     quantities->cd = cd;
     quantities->cl_star = cl_star;
     quantities->cm = cm_aero;
-    quantities->alpha_dot_rad_s = alpha_dot;
-    quantities->load_factor = nz;
-    quantities->flight_path_rad = gamma;
+    quantities->alpha_dot_rad_s = lift.alpha_dot_rad_s;
+    quantities->load_factor = lift.load_factor;
+    quantities->flight_path_rad = theta - alpha;
     quantities->density_kg_m3 = atm.density_kg_m3;
   }
   return xdot;
+}
+
+/// State derivative `xdot = f(x, u)` of the nonlinear model.
+/// `x` in SI (see state.h), `u` absolute controls (rad, rad, N per engine).
+/// Lookups outside the data range are counted in `counter`; `quantities`
+/// (optional) receives the derived quantities.
+template <class T>
+StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& opt,
+                                        const StateVector<T>& x, const InputVector<T>& u,
+                                        LookupCounter* counter = nullptr,
+                                        FlightQuantities<T>* quantities = nullptr) {
+  return longitudinal_derivatives_with(ac, opt, x, u, ExactAttitude{}, ExactDrag{}, counter, quantities);
 }
 
 /// Thrust available per engine at a flight condition (N): idle and maximum,

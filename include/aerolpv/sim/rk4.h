@@ -19,6 +19,8 @@
 
 #include <Eigen/Core>
 
+#include "aerolpv/sim/integrate_with_output.h"
+
 namespace aerolpv {
 
 /// Settings of Rk4.
@@ -167,31 +169,8 @@ Rk4Result integrate_rk4(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double
                         const Rk4Options& options, std::span<const double> output_times,
                         Observer&& observer) {
   options.Validate();
-  Rk4Result result;
-  result.t_final = t0;
-  std::size_t k = 0;
-  for (; k < output_times.size() && output_times[k] <= t0; ++k) observer(t0, y);
-  if (!(t1 > t0)) return result;
   Rk4<N> stepper(options);
-  stepper.Initialize(f, t0, y, t1);
-  while (stepper.t() < t1) {
-    const Rk4Status status = stepper.Step(f, t1);
-    if (status != Rk4Status::kOk) {
-      result.status = status;
-      break;
-    }
-    for (; k < output_times.size() && output_times[k] <= stepper.t(); ++k) {
-      if (output_times[k] == stepper.t()) {
-        observer(stepper.t(), stepper.y());
-      } else {
-        observer(output_times[k], stepper.DenseOutput(output_times[k]));
-      }
-    }
-  }
-  y = stepper.y();
-  result.t_final = stepper.t();
-  result.counters = stepper.counters();
-  return result;
+  return integrate_with_output<Rk4Result>(stepper, f, t0, y, t1, output_times, observer);
 }
 
 /// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` without output.

@@ -67,11 +67,16 @@ set_target_properties(aerolpv_cli PROPERTIES OUTPUT_NAME aerolpv)
 target_link_libraries(aerolpv_cli PRIVATE aerolpv CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_options(aerolpv_cli PRIVATE ${AEROLPV_WARNINGS})
 target_compile_definitions(aerolpv_cli PRIVATE
-  AEROLPV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  AEROLPV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROLPV_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/scripts")
 
 install(TARGETS aerolpv aerolpv_cli)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aerolpv/data)
+# The plotting scripts the CLI starts (trim-map --plot, reproduce); found
+# next to the installed binary first (cli_common.cc, find_script).
+install(PROGRAMS scripts/plot_trim_map.py scripts/make_report.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/aerolpv/scripts)
 
 # ---------------------------------------------------------------- tests
 if(AEROLPV_BUILD_TESTS)

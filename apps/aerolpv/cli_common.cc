@@ -7,11 +7,14 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
+#include "aerolpv/core/error.h"
 #include "aerolpv/core/validate.h"
 
 namespace aerolpv::cli {
@@ -117,6 +120,22 @@ int run_program(const std::vector<std::string>& argv) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 127;
+}
+
+std::string find_script(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> tried;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "aerolpv" / "scripts" / name);
+  tried.push_back(fs::path(AEROLPV_INSTALL_SCRIPT_DIR) / name);
+  tried.push_back(fs::path(AEROLPV_SOURCE_DIR) / "scripts" / name);
+  for (const fs::path& p : tried) {
+    if (fs::is_regular_file(p, ec)) return p.string();
+  }
+  std::string list;
+  for (const fs::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
+  throw OutputError(fmt::format("the plotting script {} was not found (tried {})", name, list));
 }
 
 std::string display_command(const std::vector<std::string>& argv) {

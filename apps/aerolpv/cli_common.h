@@ -59,6 +59,12 @@ void install_interrupt_handler();
 /// N ended it, 127 if it could not be started.
 int run_program(const std::vector<std::string>& argv);
 
+/// The path of the plotting script `name` (e.g. "plot_trim_map.py"): in
+/// <binary>/../share/aerolpv/scripts (an installed or relocated aerolpv),
+/// the configured install prefix, or the source tree of this build.
+/// @throws OutputError listing the places tried if it is in none.
+std::string find_script(const std::string& name);
+
 /// argv as one line a person can paste into a shell (single-quoted words).
 std::string display_command(const std::vector<std::string>& argv);
 

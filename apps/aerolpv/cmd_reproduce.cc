@@ -55,7 +55,7 @@ Command register_reproduce(CLI::App& app) {
     std::string paper_dir;
     bool no_figures = false;
     std::string python = "/usr/bin/python3";
-    std::string plot_script = std::string(AEROLPV_SOURCE_DIR) + "/scripts/make_report.py";
+    std::string plot_script;  ///< empty: find_script("make_report.py")
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -95,7 +95,8 @@ Command register_reproduce(CLI::App& app) {
   sub->add_option("--threads", args->repro.threads, "Threads (0 = all cores)")->capture_default_str();
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the figures (no Python); the report says so");
   sub->add_option("--python", args->python, "Python interpreter for the figures")->capture_default_str();
-  sub->add_option("--plot-script", args->plot_script, "The figure script")->capture_default_str();
+  sub->add_option("--plot-script", args->plot_script,
+                  "The figure script (default: make_report.py in <prefix>/share/aerolpv/scripts or the source tree)");
   sub->add_flag("--json", args->json, "Print a one-line JSON summary (statuses, verdicts, timing) at the end");
 
   auto run = [args]() {
@@ -140,9 +141,18 @@ Command register_reproduce(CLI::App& app) {
     ro.write_time_s = write_time;
     ro.command = "aerolpv reproduce --out " + args->out;
     double plot_time = 0.0;
+    std::string plot_script = args->plot_script;
+    if (!args->no_figures && plot_script.empty()) {
+      try {
+        plot_script = find_script("make_report.py");
+      } catch (const OutputError& e) {
+        ro.figures_note = std::string("plotting skipped: ") + e.what();
+        std::cerr << "aerolpv: warning: " << ro.figures_note << std::endl;
+      }
+    }
     if (args->no_figures) {
       ro.figures_note = "plotting skipped (--no-figures)";
-    } else {
+    } else if (!plot_script.empty()) {
       // Remove figures of an earlier run, so that a figure that fails now is not shown stale.
       for (const FigureRecord& f : result.figures) std::filesystem::remove(dir / f.file, ec);
       std::filesystem::remove(dir / "figures" / "figures.json", ec);
@@ -150,7 +160,7 @@ Command register_reproduce(CLI::App& app) {
       // The Python package of this build (if it was built), so that the figures
       // share aerolpv.plot's code path; make_report.py falls back to its own panels.
       // No shell: the paths are passed as they are.
-      std::vector<std::string> cmd = {args->python, args->plot_script, dir.string()};
+      std::vector<std::string> cmd = {args->python, plot_script, dir.string()};
       const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
       if (!ec && std::filesystem::is_directory(exe.parent_path() / "python" / "aerolpv")) {
         cmd.push_back("--python-path");

@@ -66,7 +66,11 @@ Command register_trim_map(CLI::App& app) {
       };
     }
     check_writable(args->out);
-    if (!args->plot.empty()) check_writable(args->plot);
+    std::string plot_script;
+    if (!args->plot.empty()) {
+      check_writable(args->plot);
+      plot_script = find_script("plot_trim_map.py");  // before the work, not after
+    }
     const auto ac = args->aircraft.load();
     const TrimMapResult map = compute_trim_map(*ac, args->aircraft.aero_options(), opt);
     if (tty) std::fprintf(stderr, "\n");
@@ -79,9 +83,7 @@ Command register_trim_map(CLI::App& app) {
     file.commit();
     if (!args->plot.empty()) {
       // No shell: the file names are passed as they are.
-      const std::vector<std::string> cmd = {"/usr/bin/python3",
-                                            std::string(AEROLPV_SOURCE_DIR) + "/scripts/plot_trim_map.py",
-                                            args->out, "--out", args->plot};
+      const std::vector<std::string> cmd = {"/usr/bin/python3", plot_script, args->out, "--out", args->plot};
       if (const int rc = run_program(cmd); rc != 0) {
         throw OutputError(fmt::format("plotting '{}' failed (exit status {}; command: {})", args->plot, rc,
                                       display_command(cmd)));

@@ -33,20 +33,8 @@ int GriddedLpvModel::num_converged() const {
 
 nlohmann::json GriddedLpvModel::to_json() const {
   using qlpv_internal::json_number;
-  auto mat = [](const auto& m) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      nlohmann::json row = nlohmann::json::array();
-      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
-      rows.push_back(row);
-    }
-    return rows;
-  };
-  auto vec = [](const auto& v) {
-    nlohmann::json out = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_number(v(i)));
-    return out;
-  };
+  const auto mat = [](const auto& m) { return qlpv_internal::json_matrix(m); };
+  const auto vec = [](const auto& v) { return qlpv_internal::json_vector(v); };
   nlohmann::json j;
   j["alpha_rad"] = alpha_rad;
   j["speed_m_s"] = speed_m_s;

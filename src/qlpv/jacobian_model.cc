@@ -12,26 +12,17 @@ JacobianModel::JacobianModel(std::shared_ptr<const Aircraft> aircraft, AeroOptio
   options_.Validate();
 }
 
-void JacobianModel::reset_warm_start() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  last_controls_.reset();
-}
+void JacobianModel::reset_warm_start() const { warm_start_.reset(); }
 
 JacobianModel::Linearization JacobianModel::linearization_at(const Eigen::Vector3d& z) const {
   Linearization out;
-  TrimOptions trim_options = options_.retrim.trim;
-  if (options_.retrim.warm_start) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (last_controls_) trim_options.initial_guess = last_controls_;
-  }
+  const bool warm = options_.retrim.warm_start;
+  const TrimOptions trim_options = warm ? warm_start_.apply(options_.retrim.trim) : options_.retrim.trim;
   bool clamped = false;
   const Eigen::Vector3d zc = clamp_to_data_range(*aircraft_, z, clamped);
   out.outside_data_range = clamped;
   out.trim = trim_level_flight(*aircraft_, aero_, zc(0), zc(1), zc(2), trim_options);
-  if (out.trim.converged && options_.retrim.warm_start) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    last_controls_ = out.trim.controls;
-  }
+  if (warm) warm_start_.remember(out.trim.converged, out.trim.controls);
   out.x_eq = out.trim.state.to_vector();
   out.u_eq = out.trim.controls.to_vector();
   out.jacobians = model_jacobians(*aircraft_, aero_, out.x_eq, out.u_eq);

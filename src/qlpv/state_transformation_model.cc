@@ -25,26 +25,17 @@ StateTransformationModel::StateTransformationModel(std::shared_ptr<const Aircraf
   options_.Validate();
 }
 
-void StateTransformationModel::reset_warm_start() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  last_controls_.reset();
-}
+void StateTransformationModel::reset_warm_start() const { warm_start_.reset(); }
 
 StateTransformationMatrices StateTransformationModel::matrices_at(const Eigen::Vector3d& z) const {
   StateTransformationMatrices out;
-  TrimOptions trim_options = options_.retrim.trim;
-  if (options_.retrim.warm_start) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (last_controls_) trim_options.initial_guess = last_controls_;
-  }
+  const bool warm = options_.retrim.warm_start;
+  const TrimOptions trim_options = warm ? warm_start_.apply(options_.retrim.trim) : options_.retrim.trim;
   bool clamped = false;
   const Eigen::Vector3d zc = clamp_to_data_range(*aircraft_, z, clamped);
   out.outside_data_range = clamped;
   trim_function(*aircraft_, aero_, zc, trim_options, out.trim);
-  if (out.trim.trim.converged && options_.retrim.warm_start) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    last_controls_ = out.trim.trim.controls;
-  }
+  if (warm) warm_start_.remember(out.trim.trim.converged, out.trim.trim.controls);
   // Coefficients of the (affine) eq. (31) model about the trim of z: the
   // derivatives of f with respect to (w, u) there.
   const StateVectord x_eq = qlpv_internal::state_of(zc, out.trim.w_eq);

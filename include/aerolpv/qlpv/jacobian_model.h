@@ -48,7 +48,6 @@
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include "aerolpv/aero/aero_options.h"
@@ -56,6 +55,7 @@
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"
+#include "aerolpv/trim/trim_warm_start.h"
 #include "aerolpv/trim/trim.h"
 
 namespace aerolpv {
@@ -98,8 +98,7 @@ class JacobianModel final : public DynamicModel {
   std::shared_ptr<const Aircraft> aircraft_;
   AeroOptions aero_;
   JacobianModelOptions options_;
-  mutable std::mutex mutex_;
-  mutable std::optional<Input> last_controls_;
+  TrimWarmStart warm_start_;  ///< used if options_.retrim.warm_start
 };
 
 }  // namespace aerolpv

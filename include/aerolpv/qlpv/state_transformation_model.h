@@ -64,7 +64,6 @@
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include <Eigen/Core>
@@ -73,6 +72,7 @@
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"
+#include "aerolpv/trim/trim_warm_start.h"
 #include "aerolpv/trim/trim_functions.h"
 
 namespace aerolpv {
@@ -120,8 +120,7 @@ class StateTransformationModel final : public DynamicModel {
   std::shared_ptr<const Aircraft> aircraft_;
   AeroOptions aero_;
   StateTransformationOptions options_;
-  mutable std::mutex mutex_;
-  mutable std::optional<Input> last_controls_;
+  TrimWarmStart warm_start_;  ///< used if options_.retrim.warm_start
 };
 
 }  // namespace aerolpv

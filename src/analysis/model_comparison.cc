@@ -2,6 +2,7 @@
 /// Several models on one time grid, compared by the error index
 /// (analysis/model_comparison.h).
 
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/analysis/model_comparison.h"
 
 #include <omp.h>
@@ -53,9 +54,7 @@ ModelRun simulate_into(ModelRun run, const DynamicModel& model, const StateVecto
 
 }  // namespace
 
-nlohmann::json json_number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+nlohmann::json json_number_or_null(double v) { return json_number(v); }
 
 std::string format_or_na(double v, std::string_view spec) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string("n/a");

@@ -15,6 +15,7 @@
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/io/mat_export.h"
 #include "aerolpv/trim/trim_map.h"
+#include "aerolpv/core/json_number.h"
 
 namespace aerolpv {
 namespace {
@@ -43,7 +44,7 @@ bool valid_identifier(const std::string& s) {
   return true;
 }
 
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json num(double v) { return json_number(v); }
 
 double num_of(const json& j, const std::string& where) {
   if (j.is_null()) return kNaN;

@@ -8,28 +8,19 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
+#include "aerolpv/core/json_number.h"
 
 namespace aerolpv {
 namespace {
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 template <class Derived>
 nlohmann::json matrix_json(const Eigen::MatrixBase<Derived>& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(num(m(i, j)));
-    rows.push_back(row);
-  }
-  return rows;
+  return json_matrix(m);
 }
 
 template <class Derived>
 nlohmann::json vector_json(const Eigen::MatrixBase<Derived>& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(num(v(i)));
-  return out;
+  return json_vector(v);
 }
 
 template <size_t N>

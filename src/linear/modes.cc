@@ -12,6 +12,7 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
+#include "aerolpv/core/json_number.h"
 
 namespace aerolpv {
 namespace {
@@ -20,7 +21,7 @@ using S = StateIndex;
 using Complex = std::complex<double>;
 constexpr double kLn2 = 0.69314718055994530942;
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json num(double v) { return json_number(v); }
 
 /// Relative tolerance below which an imaginary part counts as zero.
 bool is_real(const Complex& l) { return std::abs(l.imag()) <= 1e-12 * std::max(1.0, std::abs(l)); }

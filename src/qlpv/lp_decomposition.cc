@@ -14,6 +14,7 @@
 #include <fmt/ranges.h>
 
 #include "aerolpv/core/error.h"
+#include "aerolpv/core/json_number.h"
 
 // CLP's headers are third-party: keep their warnings (if any, with a given
 // compiler) out of our -Werror build.
@@ -50,11 +51,6 @@ double elapsed_s(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-/// A JSON number, or null for NaN/inf (nlohmann dumps those as null anyway;
-/// being explicit keeps the in-memory json the same as the parsed one).
-nlohmann::json json_number(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
 
 nlohmann::json json_vector(const Eigen::VectorXd& v) {
   nlohmann::json a = nlohmann::json::array();

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/tables/table.h"
@@ -48,30 +49,9 @@ inline void record_clamp(const std::string& table, EvalDiagnostics& diag) {
   ++diag.clamped_lookups;
 }
 
-/// A JSON number, or null if not finite.
-inline nlohmann::json json_number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-/// An Eigen matrix as a JSON array of rows (non-finite entries are null).
-template <class M>
-nlohmann::json json_matrix(const M& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-/// An Eigen vector as a JSON array (non-finite entries are null).
-template <class V>
-nlohmann::json json_vector(const V& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_number(v(i)));
-  return out;
-}
+using aerolpv::json_matrix;
+using aerolpv::json_number;
+using aerolpv::json_vector;
 
 /// Replaces non-finite entries by zero (a model must return a finite xdot).
 inline void make_finite(StateVectord& xdot) {

@@ -9,6 +9,7 @@
 #include "aerolpv/core/validate.h"
 #include "aerolpv/sim/dopri5.h"
 #include "aerolpv/sim/rk4.h"
+#include "aerolpv/core/json_number.h"
 
 namespace aerolpv {
 
@@ -247,9 +248,6 @@ void copy_counters(const Counters& c, SimulationSummary& s) {
   }
 }
 
-nlohmann::json json_number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 std::string format_or_none(double v, std::string_view unit) {
   return std::isfinite(v) ? fmt::format("{:.6g} {}", v, unit) : std::string("none");

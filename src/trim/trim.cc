@@ -13,6 +13,7 @@
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
+#include "aerolpv/core/json_number.h"
 #include "trim_solver.h"
 
 namespace aerolpv {
@@ -311,7 +312,7 @@ std::string TrimResult::FullReport() const {
 }
 
 nlohmann::json TrimResult::to_json() const {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  const auto num = [](double v) { return json_number(v); };
   nlohmann::json j;
   j["mode"] = std::string(to_string(mode));
   j["fixed_effector"] = fixed_effector ? nlohmann::json(std::string(to_string(*fixed_effector))) : nlohmann::json(nullptr);

@@ -19,6 +19,7 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
+#include "aerolpv/core/json_number.h"
 
 namespace aerolpv {
 namespace {
@@ -311,7 +312,7 @@ std::string TrimMapResult::FullReport() const {
 }
 
 nlohmann::json TrimMapResult::to_json(bool with_points) const {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  const auto num = [](double v) { return json_number(v); };
   auto arr = [&](const std::vector<double>& v, double scale) {
     nlohmann::json a = nlohmann::json::array();
     for (double x : v) a.push_back(num(x * scale));

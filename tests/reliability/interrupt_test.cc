@@ -90,5 +90,26 @@ TEST(ReliabilityInterrupt, SigintStopsTrimMapWithNoFile) {
   expect_no_output(dir);
 }
 
+TEST(ReliabilityInterrupt, SigintStopsReproduceWithNoReport) {
+  ScratchDir dir("interrupt_repro");
+  // A Fig. 2 map 50 times finer than the default (7001 x 361 points per
+  // altitude): seconds of work after the handler is installed.
+  CliProcess p({"reproduce", "--out", "paper", "--no-figures", "--map-alpha", "-2:12:0.002", "--map-speed",
+                "120:300:0.5"},
+               dir.path());
+  ASSERT_TRUE(p.started());
+  ASSERT_TRUE(p.wait_for_handler(SIGINT, 20s));
+  std::this_thread::sleep_for(300ms);
+  p.send(SIGINT);
+  ASSERT_TRUE(p.wait(60s)) << "reproduce did not stop within 60 s of SIGINT";
+  EXPECT_TRUE(p.exited());
+  EXPECT_EQ(p.exit_code(), 130) << p.err();
+  EXPECT_NE(p.err().find("interrupted; no output written"), std::string::npos) << p.err();
+  // The output directory may exist (it is created first); nothing is in it.
+  if (fs::exists(dir / "paper")) {
+    EXPECT_TRUE(fs::is_empty(dir / "paper")) << "files written by an interrupted reproduce";
+  }
+}
+
 }  // namespace
 }  // namespace aerolpv::test

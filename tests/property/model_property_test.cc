@@ -57,17 +57,32 @@ StateVectord central(const Aircraft& ac, const AeroOptions& o, const StateVector
          (2 * h);
 }
 
-/// (f(x + h e_k) - f(x)) / h; backward for h < 0.
+/// f(x + s e_k) for a state (k < 5) or input (k >= 5) direction.
+StateVectord shifted(const Aircraft& ac, const AeroOptions& o, const StateVectord& x, const InputVectord& u,
+                     int k, double s) {
+  StateVectord xs = x;
+  InputVectord us = u;
+  if (k < kNumStates) {
+    xs(k) += s;
+  } else {
+    us(k - kNumStates) += s;
+  }
+  return longitudinal_derivatives<double>(ac, o, xs, us);
+}
+
+/// Second-order one-sided difference (-3 f(0) + 4 f(h) - f(2 h)) / (2 h);
+/// backward for h < 0. Error O(h^2).
 StateVectord one_sided(const Aircraft& ac, const AeroOptions& o, const StateVectord& x,
                        const InputVectord& u, int k, double h) {
-  StateVectord xp = x;
-  InputVectord up = u;
-  if (k < kNumStates) {
-    xp(k) += h;
-  } else {
-    up(k - kNumStates) += h;
-  }
-  return (longitudinal_derivatives<double>(ac, o, xp, up) - longitudinal_derivatives<double>(ac, o, x, u)) / h;
+  return (-3.0 * shifted(ac, o, x, u, k, 0.0) + 4.0 * shifted(ac, o, x, u, k, h) - shifted(ac, o, x, u, k, 2 * h)) /
+         (2 * h);
+}
+
+/// Richardson extrapolation of the central differences at h and h/2:
+/// (4 D(h/2) - D(h)) / 3, error O(h^4).
+StateVectord richardson(const Aircraft& ac, const AeroOptions& o, const StateVectord& x, const InputVectord& u,
+                        int k, double h) {
+  return (4.0 * central(ac, o, x, u, k, h / 2) - central(ac, o, x, u, k, h)) / 3.0;
 }
 
 void check_ad_against_fd(AeroModelKind kind) {
@@ -82,22 +97,33 @@ void check_ad_against_fd(AeroModelKind kind) {
   const double steps[8] = {1e-6, 1e-6, 1e-4, 1e-6, 1e-2, 1e-6, 1e-6, 1e-1};
   int compared = 0;
   for (int k = 0; k < kNumStates + kNumInputs; ++k) {
-    const StateVectord fd = central(ac, o, x, u, k, steps[k]);
-    const StateVectord fd_quarter = central(ac, o, x, u, k, steps[k] / 4);
-    // A table breakpoint inside the stencil shows as two step sizes that
-    // disagree: the derivative is not defined there, the direction is skipped.
-    // A breakpoint exactly at the point (the two central differences then
-    // agree on the mean of the two slopes) shows as forward and backward
-    // differences that disagree.
-    if (!fd.isApprox(fd_quarter, 1e-5)) continue;
-    if (!one_sided(ac, o, x, u, k, steps[k]).isApprox(one_sided(ac, o, x, u, k, -steps[k]), 1e-4)) continue;
-    ++compared;
+    const double h = steps[k];
     const StateVectord ad = k < kNumStates ? StateVectord(jac.a.col(k)) : StateVectord(jac.b.col(k - kNumStates));
-    for (int i = 0; i < kNumStates; ++i) {
+    // Per component: the tolerance of the comparison, relative to the
+    // component (or 1e-3 of the largest one), plus the rounding of f over the
+    // smallest step used (h/4 for the Richardson pair, about 1e-14 |f|).
+    const auto tolerance = [&](int i, double rel) {
       const double scale = std::max(std::abs(ad(i)), 1e-3 * ad.cwiseAbs().maxCoeff());
-      const double rounding = 1e-14 * (std::abs(jac.xdot(i)) + 1.0) / steps[k];
-      RC_ASSERT(std::abs(ad(i) - fd(i)) <= 1e-6 * scale + rounding);
-    }
+      return rel * scale + 1e-14 * (std::abs(jac.xdot(i)) + 1.0) / (h / 4);
+    };
+    const auto agree = [&](const StateVectord& a, const StateVectord& b, double rel) {
+      for (int i = 0; i < kNumStates; ++i) {
+        if (std::abs(a(i) - b(i)) > tolerance(i, rel)) return false;
+      }
+      return true;
+    };
+    // A table breakpoint inside the stencil (the derivative is not defined
+    // there) shows as two Richardson estimates, from steps h and h/2, that
+    // disagree; a breakpoint exactly at the point (where the central
+    // estimates agree on the mean of the two slopes) shows as forward and
+    // backward differences that disagree. Either way the direction is
+    // skipped. Both checks are per component and stricter than the
+    // comparison below, so a kink cannot pass them and then fail it.
+    const StateVectord fd = richardson(ac, o, x, u, k, h / 2);
+    if (!agree(richardson(ac, o, x, u, k, h), fd, 2.5e-7)) continue;
+    if (!agree(one_sided(ac, o, x, u, k, h / 4), one_sided(ac, o, x, u, k, -h / 4), 2.5e-7)) continue;
+    ++compared;
+    for (int i = 0; i < kNumStates; ++i) RC_ASSERT(std::abs(ad(i) - fd(i)) <= tolerance(i, 1e-6));
   }
   RC_TAG(compared == kNumStates + kNumInputs ? "all 8 directions compared" : "a direction skipped (kink)");
 }

@@ -70,6 +70,12 @@ double parse_number(std::string_view cell, const std::string& source, int line) 
   if (!std::isfinite(value)) {
     throw DataError(fmt::format("{}:{}: '{}' is not a finite number", source, line, cell));
   }
+  // Differences of numbers near the largest double overflow (the lookup
+  // computes b - a and x - x0); no aircraft datum is anywhere near this.
+  if (std::abs(value) > kMaxTableMagnitude) {
+    throw DataError(fmt::format("{}:{}: '{}' is outside the allowed range [-1e300, 1e300] for table data",
+                                source, line, cell));
+  }
   return value;
 }
 

@@ -81,6 +81,19 @@ TEST(ReliabilityRegressions, PlusMinusSignIsRejectedEverywhere) {
   EXPECT_THROW(parse_range("+-2:1:1"), InputError);
 }
 
+// With bug 2's fix the lookup takes b - a and x - x0 of table numbers; near
+// the largest double those overflow (inf, then NaN at t = 0), so the CSV
+// reader refuses magnitudes above 1e300 (kMaxTableMagnitude).
+TEST(ReliabilityRegressions, TableNumbersBeyond1e300AreRejected) {
+  EXPECT_THROW(parse_table1d_csv("mach,value\n0,1e301\n1,-1e301\n", "t.csv", "t", "mach"), DataError);
+  EXPECT_THROW(parse_table1d_csv("mach,value\n-1e308,1\n1,0\n", "t.csv", "t", "mach"), DataError);
+  EXPECT_NO_THROW(parse_table1d_csv("mach,value\n0,1e300\n1,-1e300\n", "t.csv", "t", "mach"));
+  const Table1D t = parse_table1d_csv("mach,value\n0,1e300\n1,-1e300\n", "t.csv", "t", "mach");
+  EXPECT_EQ(t(0.0), 1e300);
+  EXPECT_EQ(t(1.0), -1e300);
+  EXPECT_EQ(t(0.5), 0.0);
+}
+
 // Bug 4 (bad-input runs): `simulate --json` with an --out path that is not
 // UTF-8 (legal on Linux) writes the CSV, then nlohmann::json::dump() throws
 // type_error 316 and the CLI ends with "internal error" and exit code 3.

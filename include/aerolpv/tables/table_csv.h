@@ -40,6 +40,10 @@ Table1D read_table1d_csv(const std::filesystem::path& path, const std::string& t
 Table2D read_table2d_csv(const std::filesystem::path& path, const std::string& table_name,
                          const std::string& expected_row, const std::string& expected_col);
 
+/// Largest magnitude of a breakpoint or value in a table file: 1e300, so
+/// that the differences the interpolation takes cannot overflow.
+inline constexpr double kMaxTableMagnitude = 1e300;
+
 /// Largest data file read_text_file accepts (64 MiB; the largest B747 table
 /// is a few kB).
 inline constexpr std::uintmax_t kMaxTextFileBytes = 64ull << 20;

@@ -19,6 +19,7 @@ option(AEROLPV_BUILD_BENCH "Build the benchmarks" ON)
 option(AEROLPV_BUILD_PYTHON "Build the Python package" ON)
 option(AEROLPV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AEROLPV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(AEROLPV_PCH "Precompile the heavy third-party headers of each target (faster builds)" ON)
 
 include(GNUInstallDirs)
 
@@ -42,6 +43,19 @@ if(AEROLPV_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Precompiled headers: the third-party headers almost every translation unit
+# parses again (Eigen with AutoDiff, nlohmann/json, fmt, and per target
+# CLI11, GoogleTest, Google Benchmark) are parsed once per target. Only
+# system headers: a project header in a PCH would rebuild everything when it
+# changes. AEROLPV_PCH=OFF gives the plain build.
+set(AEROLPV_PCH_COMMON <vector> <string> <memory> <optional> <algorithm> <cmath> <sstream>
+  <Eigen/Core> <unsupported/Eigen/AutoDiff> <fmt/format.h> <nlohmann/json.hpp>)
+function(aerolpv_precompile target)
+  if(AEROLPV_PCH)
+    target_precompile_headers(${target} PRIVATE ${AEROLPV_PCH_COMMON} ${ARGN})
+  endif()
+endfunction()
+
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE AEROLPV_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
 add_library(aerolpv ${AEROLPV_SOURCES})
@@ -53,6 +67,7 @@ target_link_libraries(aerolpv
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO)
 target_compile_options(aerolpv PRIVATE ${AEROLPV_WARNINGS})
+aerolpv_precompile(aerolpv)
 set_target_properties(aerolpv PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Where the built-in aircraft data is found: the source tree (for the build
 # tree and tests) and the install prefix (for an installed aerolpv).
@@ -66,6 +81,7 @@ add_executable(aerolpv_cli ${AEROLPV_CLI_SOURCES})
 set_target_properties(aerolpv_cli PROPERTIES OUTPUT_NAME aerolpv)
 target_link_libraries(aerolpv_cli PRIVATE aerolpv CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_options(aerolpv_cli PRIVATE ${AEROLPV_WARNINGS})
+aerolpv_precompile(aerolpv_cli <iostream> <filesystem> <CLI/CLI.hpp>)
 target_compile_definitions(aerolpv_cli PRIVATE
   AEROLPV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AEROLPV_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/scripts")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Hardening build (docs/reliability.md): ONE clang build in build-asan/ with
-# AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -g, asserts and Eigen's
+# AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -gline-tables-only, asserts and Eigen's
 # index checks on) of the library, the CLI, the C++ tests and the libFuzzer
 # targets; then the tests (two gtest shards in parallel) and a short smoke
 # run of every fuzz target. Any sanitizer report, failed test or fuzz crash
@@ -33,14 +33,17 @@ else
   echo "test_sanitizers: clang not found; GCC sanitizer build without fuzz targets"
   fuzz=OFF
 fi
+default_flags="-O1 -gline-tables-only"
+[ "$fuzz" = ON ] || default_flags="-O1 -g1"  # GCC's line-tables-only
 
 # Debug keeps assert() and Eigen's index checks; -O1 keeps the tests fast
 # enough. AEROLPV_SANITIZE adds -fsanitize=address,undefined
 # -fno-sanitize-recover=undefined -fno-omit-frame-pointer everywhere.
-# AEROLPV_ASAN_CXX_FLAGS replaces "-O1 -g" (e.g. "-O1 -gline-tables-only":
-# the same stack traces, about 15 % less compile time).
+# -gline-tables-only gives the same file:line stack traces as -g for about
+# 15 % less compile time (no variable info, which only a debugger needs);
+# AEROLPV_ASAN_CXX_FLAGS replaces "-O1 -gline-tables-only" (e.g. "-O1 -g").
 cmake -S . -B "$BUILD_DIR" -G Ninja \
-  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${AEROLPV_ASAN_CXX_FLAGS:--O1 -g}" \
+  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${AEROLPV_ASAN_CXX_FLAGS:-$default_flags}" \
   -DAEROLPV_SANITIZE=ON -DAEROLPV_FUZZ=$fuzz \
   -DAEROLPV_BUILD_TESTS=ON -DAEROLPV_BUILD_BENCH=OFF -DAEROLPV_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"

@@ -14,6 +14,7 @@ target_link_libraries(aerolpv_tests PRIVATE aerolpv GTest::gtest GTest::gtest_ma
   rapidcheck OpenMP::OpenMP_CXX)
 target_include_directories(aerolpv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(aerolpv_tests PRIVATE ${AEROLPV_WARNINGS})
+aerolpv_precompile(aerolpv_tests <filesystem> <fstream> <random> <gtest/gtest.h> <gmock/gmock.h>)
 target_compile_definitions(aerolpv_tests PRIVATE
   AEROLPV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   AEROLPV_TEST_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"

@@ -53,7 +53,9 @@ built=$(date +%s)
 # leaks are reported at exit. Child processes (the CLI run by the tests)
 # inherit these settings.
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1
+# allocator_may_return_null=1: an impossible allocation returns null as libc
+# does (matio's on a crafted .mat, a test of bug 10) instead of aborting.
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1:allocator_may_return_null=1
 
 # ------------------------------------------------------------------ tests
 slow=()

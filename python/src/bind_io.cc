@@ -214,24 +214,7 @@ void bind_io(py::module_& m) {
 
   m.def(
       "read_lpv_export",
-      [](const std::string& path) {
-        const std::string ext = std::filesystem::path(path).extension().string();
-        if (ext == ".mat") return read_lpv_mat(path);
-        if (ext == ".json") {
-          std::ifstream in(path);
-          if (!in) throw DataError(fmt::format("{}: cannot open", path));
-          std::stringstream ss;
-          ss << in.rdbuf();
-          nlohmann::json j;
-          try {
-            j = nlohmann::json::parse(ss.str());
-          } catch (const nlohmann::json::parse_error& err) {
-            throw DataError(fmt::format("{}: invalid JSON: {}", path, err.what()));
-          }
-          return LpvExport::from_json(j);
-        }
-        throw InputError(fmt::format("read_lpv_export: '{}' is not a .mat or .json file", path));
-      },
+      [](const std::string& path) { return read_lpv_export(path); },
       py::arg("path"),
       "Reads an export written by write() (.mat v5/v7.3 or .json) back into an LpvExport.\n"
       "Raises DataError naming the file and the missing or malformed variable.");

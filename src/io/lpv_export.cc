@@ -14,6 +14,7 @@
 #include "aerolpv/core/units.h"
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/io/mat_export.h"
+#include "aerolpv/tables/table_csv.h"
 #include "aerolpv/trim/trim_map.h"
 #include "aerolpv/core/json_number.h"
 
@@ -372,6 +373,38 @@ json LpvExport::to_json() const {
 }
 
 LpvExport LpvExport::from_json(const json& j) {
+  // A value of the wrong JSON type (a string where a bool is due, ...) makes
+  // nlohmann throw type_error: bad data, not a program error.
+  try {
+    return lpv_export_from_json_unchecked(j);
+  } catch (const json::exception& err) {
+    throw DataError(fmt::format("LPV export JSON: {}", err.what()));
+  }
+}
+
+LpvExport read_lpv_export_json(const std::filesystem::path& path) {
+  const std::string text = read_text_file(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& err) {
+    throw DataError(fmt::format("{}: invalid JSON: {}", path.string(), err.what()));
+  }
+  try {
+    return LpvExport::from_json(j);
+  } catch (const DataError& err) {
+    throw DataError(fmt::format("{}: {}", path.string(), err.what()));
+  }
+}
+
+LpvExport read_lpv_export(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".mat") return read_lpv_mat(path);
+  if (ext == ".json") return read_lpv_export_json(path);
+  throw InputError(fmt::format("read_lpv_export: '{}' is not a .mat or .json file", path.string()));
+}
+
+LpvExport lpv_export_from_json_unchecked(const json& j) {
   if (!j.is_object() || j.value("format", std::string()) != "aerolpv-lpv-export") {
     throw DataError("LPV export JSON: not an aerolpv LPV export (key 'format' != 'aerolpv-lpv-export')");
   }
@@ -410,13 +443,24 @@ LpvExport LpvExport::from_json(const json& j) {
     const std::string where = "fields." + f.name;
     const json& shape = key(o, "shape");
     if (!shape.is_array()) throw DataError(fmt::format("LPV export JSON: {}.shape must be an array", where));
+    // Bounded before anything is allocated: a shape read from a file must
+    // not ask for terabytes.
+    constexpr long long kMaxElements = 10'000'000;
+    long long elements = 1;
     for (const auto& s : shape) {
-      if (!s.is_number_integer() || s.get<int>() < 1) {
-        throw DataError(fmt::format("LPV export JSON: {}.shape must hold positive integers", where));
+      if (!s.is_number_integer() || s.get<long long>() < 1 || s.get<long long>() > kMaxElements) {
+        throw DataError(fmt::format("LPV export JSON: {}.shape must hold integers in [1, 1e7]", where));
       }
-      f.shape.push_back(s.get<int>());
+      elements *= s.get<long long>();
+      if (elements > kMaxElements) {
+        throw DataError(fmt::format("LPV export JSON: {}.shape has more than 1e7 elements", where));
+      }
+      f.shape.push_back(static_cast<int>(s.get<long long>()));
     }
     f.per_point = key(o, "per_point").get<bool>();
+    if (f.per_point && static_cast<double>(elements) * static_cast<double>(e.size()) > 1e8) {
+      throw DataError(fmt::format("LPV export JSON: {} has more than 1e8 values over the grid", where));
+    }
     f.logical = key(o, "logical").get<bool>();
     f.unit = key(o, "unit").get<std::string>();
     f.description = key(o, "description").get<std::string>();

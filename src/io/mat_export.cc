@@ -164,12 +164,15 @@ class Reader {
     if (n > 0 && !d) throw DataError(fmt::format("{}: variable '{}' has no data", path_.string(), name));
     switch (v.var->class_type) {
       case MAT_C_DOUBLE:
+        require_data(v.var, MAT_T_DOUBLE, n, sizeof(double), name);
         std::memcpy(out.data(), d, n * sizeof(double));
         break;
       case MAT_C_UINT8:
+        require_data(v.var, MAT_T_UINT8, n, sizeof(uint8_t), name);
         for (size_t i = 0; i < n; ++i) out[i] = static_cast<const uint8_t*>(d)[i];
         break;
       case MAT_C_INT32:
+        require_data(v.var, MAT_T_INT32, n, sizeof(int32_t), name);
         for (size_t i = 0; i < n; ++i) out[i] = static_cast<const int32_t*>(d)[i];
         break;
       default:
@@ -204,6 +207,7 @@ class Reader {
     if (v.var->class_type != MAT_C_DOUBLE || n == 0) {
       throw DataError(fmt::format("{}: variable '{}' must be a non-empty double vector", path_.string(), name));
     }
+    require_data(v.var, MAT_T_DOUBLE, n, sizeof(double), name);
     const auto* d = static_cast<const double*>(v.var->data);
     return {d, d + n};
   }
@@ -213,6 +217,17 @@ class Reader {
     matvar_t* v = Mat_VarRead(mat_, name);
     if (!v) throw DataError(fmt::format("{}: variable '{}' is missing", path_.string(), name));
     return v;
+  }
+
+  /// The data buffer of `v` holds `n` elements of `type` (`size` bytes
+  /// each): matio fills `data_type` and `nbytes` from the file, so a crafted
+  /// header cannot make the reader run past the buffer.
+  void require_data(const matvar_t* v, matio_types type, size_t n, size_t size, const char* name) const {
+    if (n == 0) return;
+    if (!v->data || v->data_type != type || v->nbytes / size < n) {
+      throw DataError(fmt::format("{}: variable '{}' has {} bytes of type {} for {} elements of {} bytes",
+                                  path_.string(), name, v->nbytes, static_cast<int>(v->data_type), n, size));
+    }
   }
 
   static size_t elements(const matvar_t* v) {
@@ -229,11 +244,16 @@ class Reader {
     std::string out;
     if (n == 0 || !v->data) return out;
     if (v->data_type == MAT_T_UINT16 || v->data_type == MAT_T_UTF16) {
+      require_data(v, v->data_type, n, sizeof(uint16_t), name);
       const auto* d = static_cast<const uint16_t*>(v->data);
       for (size_t i = 0; i < n; ++i) out.push_back(static_cast<char>(d[i] & 0x7f));
-    } else {
+    } else if (v->data_type == MAT_T_UINT8 || v->data_type == MAT_T_INT8 || v->data_type == MAT_T_UTF8) {
+      require_data(v, v->data_type, n, sizeof(char), name);
       const auto* d = static_cast<const char*>(v->data);
       out.assign(d, d + n);
+    } else {
+      throw DataError(fmt::format("{}: variable '{}' is text of an unknown encoding (matio type {})",
+                                  path_.string(), name, static_cast<int>(v->data_type)));
     }
     return out;
   }
@@ -326,6 +346,15 @@ void write_lpv_mat(const LpvExport& e, const fs::path& path, MatVersion version)
 }
 
 LpvExport read_lpv_mat(const fs::path& path) {
+  // Only a regular file of bounded size (a FIFO would block matio).
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw DataError(fmt::format("{}: cannot open (it does not exist)", path.string()));
+  if (!fs::is_regular_file(path, ec)) {
+    throw DataError(fmt::format("{}: not a regular file; an export must be a regular file", path.string()));
+  }
+  if (fs::file_size(path, ec) > (1ull << 30)) {
+    throw DataError(fmt::format("{}: larger than the 1 GiB allowed for an export", path.string()));
+  }
   MatFile file;
   file.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (!file.mat) throw DataError(fmt::format("{}: cannot open as a .mat file", path.string()));

@@ -44,9 +44,26 @@ if(AEROLPV_FUZZ_HAVE_RANGE)
   list(APPEND AEROLPV_FUZZ_TARGETS grid_range)
 endif()
 
+# The readers of LPV exports (JSON and .mat) sit in files that also build
+# exports from the models, so their targets link the whole library after an
+# instrumented copy of the two io files (the linker takes those symbols
+# from the first archive that has them).
+add_library(aerolpv_fuzz_export STATIC
+  ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc)
+target_include_directories(aerolpv_fuzz_export PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(aerolpv_fuzz_export PUBLIC aerolpv_fuzz_parsers aerolpv PkgConfig::MATIO)
+target_compile_options(aerolpv_fuzz_export PRIVATE -fsanitize=fuzzer-no-link)
+list(APPEND AEROLPV_FUZZ_TARGETS lpv_export_json lpv_mat)
+set(AEROLPV_FUZZ_LINK_lpv_export_json aerolpv_fuzz_export)
+set(AEROLPV_FUZZ_LINK_lpv_mat aerolpv_fuzz_export)
+
 foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)
   add_executable(fuzz_${name} fuzz_${name}.cc)
-  target_link_libraries(fuzz_${name} PRIVATE aerolpv_fuzz_parsers)
+  if(DEFINED AEROLPV_FUZZ_LINK_${name})
+    target_link_libraries(fuzz_${name} PRIVATE ${AEROLPV_FUZZ_LINK_${name}})
+  else()
+    target_link_libraries(fuzz_${name} PRIVATE aerolpv_fuzz_parsers)
+  endif()
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${name} PRIVATE

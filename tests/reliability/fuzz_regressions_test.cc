@@ -1,6 +1,9 @@
 // Inputs found or tried by the libFuzzer targets (tests/fuzz/), kept inline:
 // each must give the documented aerolpv::Error (or succeed), never a crash,
 // a hang or another exception type. docs/reliability.md has the fuzz runs.
+#include <sys/stat.h>
+
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -8,6 +11,8 @@
 
 #include "aerolpv/aircraft/aircraft_loader.h"
 #include "aerolpv/core/error.h"
+#include "aerolpv/io/lpv_export.h"
+#include "aerolpv/io/mat_export.h"
 #include "aerolpv/sim/signals.h"
 #include "aerolpv/tables/table_csv.h"
 #include "aerolpv/trim/grid_range.h"
@@ -154,6 +159,74 @@ TEST(ReliabilityFuzzRegressions, AircraftJsonNumberOverflowIsADataError) {
     std::ofstream(dir / "aircraft.json", std::ios::binary | std::ios::trunc) << text;
     EXPECT_THROW(load_aircraft(dir.path()), DataError) << text;
   }
+}
+
+// Found while writing fuzz_lpv_export_json (review of LpvExport::from_json):
+// a value of the wrong JSON type made nlohmann throw type_error ("internal
+// error"), a huge shape asked for its allocation before any check, and the
+// Python reader read a FIFO without end. Each is now a DataError.
+nlohmann::json small_export() {
+  const fs::path seed =
+      fs::path(AEROLPV_TEST_DATA_DIR).parent_path() / "tests/fuzz/corpus/lpv_export_json/jacobian_grid_2x1x1.json";
+  std::ifstream in(seed);
+  return nlohmann::json::parse(in);
+}
+
+TEST(ReliabilityFuzzRegressions, LpvExportJsonSeedReadsBack) {
+  const LpvExport e = LpvExport::from_json(small_export());
+  EXPECT_EQ(e.size(), 2u);
+  EXPECT_EQ(e.model, "jacobian-grid");
+}
+
+TEST(ReliabilityFuzzRegressions, LpvExportJsonWrongTypesAreDataErrors) {
+  nlohmann::json j = small_export();
+  j["fields"][0]["per_point"] = "yes";
+  EXPECT_THROW(LpvExport::from_json(j), DataError);
+  j = small_export();
+  j["fields"][0]["unit"] = 3;
+  EXPECT_THROW(LpvExport::from_json(j), DataError);
+  j = small_export();
+  j["alpha_rad"] = "not an array";
+  EXPECT_THROW(LpvExport::from_json(j), DataError);
+}
+
+TEST(ReliabilityFuzzRegressions, LpvExportJsonHugeShapeIsRefusedBeforeAllocating) {
+  nlohmann::json j = small_export();
+  j["fields"][0]["shape"] = {100000, 100000};
+  EXPECT_THROW(LpvExport::from_json(j), DataError);
+  j["fields"][0]["shape"] = {1'000'000'000'000LL};
+  EXPECT_THROW(LpvExport::from_json(j), DataError);
+}
+
+// Found by fuzz_lpv_mat after a few seconds: matio trusts a variable's
+// header and callocs ~27 GB; the allocation fails, matio reports the
+// variable missing, and the reader throws DataError naming it.
+TEST(ReliabilityFuzzRegressions, LpvMatWithAnImpossibleSizeIsADataError) {
+  const fs::path file = fs::path(AEROLPV_TEST_FIXTURE_DIR) / "fuzz" / "lpv_mat_huge_calloc.mat";
+  try {
+    (void)read_lpv_mat(file);
+    ADD_FAILURE() << "the crafted file was read";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("speed_m_s"), std::string::npos) << e.what();
+  }
+}
+
+// Found by fuzz_lpv_mat (ASan: heap-buffer-overflow in Reader::char_of): a
+// text variable whose header promises more characters than matio's buffer
+// holds was copied past the buffer. The reader now checks data_type and
+// nbytes against the element count for every variable.
+TEST(ReliabilityFuzzRegressions, LpvMatTextLongerThanItsBufferIsADataError) {
+  const fs::path file = fs::path(AEROLPV_TEST_FIXTURE_DIR) / "fuzz" / "lpv_mat_text_past_buffer.mat";
+  EXPECT_THROW((void)read_lpv_mat(file), DataError);
+}
+
+TEST(ReliabilityFuzzRegressions, LpvExportReadersRefuseAFifo) {
+  ScratchDir dir("export_fifo");
+  for (const char* name : {"x.json", "x.mat"}) {
+    ASSERT_EQ(::mkfifo((dir.path() / name).c_str(), 0600), 0);
+    EXPECT_THROW(read_lpv_export(dir.path() / name), DataError) << name;
+  }
+  EXPECT_THROW(read_lpv_export(dir.path() / "x.txt"), InputError);
 }
 
 }  // namespace

@@ -132,6 +132,18 @@ struct LpvExport {
   static LpvExport from_json(const nlohmann::json& j);
 };
 
+/// LpvExport::from_json without the translation of nlohmann's exceptions
+/// (internal; from_json is the API).
+LpvExport lpv_export_from_json_unchecked(const nlohmann::json& j);
+
+/// Reads an export written as JSON (regular files up to 64 MiB).
+/// @throws DataError naming the file and the malformed key or value.
+LpvExport read_lpv_export_json(const std::filesystem::path& path);
+
+/// Reads an export by its extension: `.mat` (read_lpv_mat) or `.json`.
+/// @throws InputError for another extension, DataError for bad contents.
+LpvExport read_lpv_export(const std::filesystem::path& path);
+
 /// The gridded Jacobian model as an export (A, B, x_eq, u_eq, mask =
 /// acceptable; fields `xdot_eq`, `converged`).
 LpvExport make_lpv_export(const GriddedLpvModel& model, std::string aircraft_name = "",

@@ -31,20 +31,26 @@ void expect_no_output(const ScratchDir& dir) {
   }
 }
 
-void interrupt_and_check(int sig) {
-  ScratchDir dir("interrupt");
-  CliProcess p(kLongSimulate, dir.path());
+/// Runs `args` in `dir`, sends `sig` 0.3 s after the handler is installed,
+/// and checks a clean stop: exit 130 and "interrupted; no output written".
+void interrupt_and_expect_clean_stop(const std::vector<std::string>& args, const ScratchDir& dir, int sig) {
+  CliProcess p(args, dir.path());
   ASSERT_TRUE(p.started());
   // The handler is installed right after the command line is parsed; a
   // signal before that would kill the process by the default action.
   ASSERT_TRUE(p.wait_for_handler(sig, 20s)) << "no handler for signal " << sig;
   std::this_thread::sleep_for(300ms);
   p.send(sig);
-  ASSERT_TRUE(p.wait(60s)) << "the run did not stop within 60 s of signal " << sig;
+  ASSERT_TRUE(p.wait(60s)) << args.front() << " did not stop within 60 s of signal " << sig;
   EXPECT_TRUE(p.exited()) << "killed by the signal instead of stopping cleanly";
   EXPECT_EQ(p.exit_code(), 130) << p.err();
   EXPECT_NE(p.err().find("interrupted"), std::string::npos) << p.err();
   EXPECT_NE(p.err().find("no output written"), std::string::npos) << p.err();
+}
+
+void interrupt_and_check(int sig) {
+  ScratchDir dir("interrupt");
+  interrupt_and_expect_clean_stop(kLongSimulate, dir, sig);
   expect_no_output(dir);
 }
 
@@ -76,17 +82,9 @@ TEST(ReliabilityInterrupt, SigintStopsTrimMapWithNoFile) {
   }
   ScratchDir dir("interrupt_map");
   // 281 x 181 x 25 = 1.3 million trims: minutes even on many cores.
-  CliProcess p({"trim-map", "--alpha", "-2:12:0.05", "--speed", "120:300:1", "--altitude",
-                "0:12000:500", "--out", "x.csv", "--no-progress"},
-               dir.path());
-  ASSERT_TRUE(p.started());
-  ASSERT_TRUE(p.wait_for_handler(SIGINT, 20s));
-  std::this_thread::sleep_for(300ms);
-  p.send(SIGINT);
-  ASSERT_TRUE(p.wait(60s)) << "trim-map did not stop within 60 s of SIGINT";
-  EXPECT_TRUE(p.exited());
-  EXPECT_EQ(p.exit_code(), 130) << p.err();
-  EXPECT_NE(p.err().find("interrupted"), std::string::npos) << p.err();
+  interrupt_and_expect_clean_stop({"trim-map", "--alpha", "-2:12:0.05", "--speed", "120:300:1", "--altitude",
+                                   "0:12000:500", "--out", "x.csv", "--no-progress"},
+                                  dir, SIGINT);
   expect_no_output(dir);
 }
 
@@ -94,17 +92,9 @@ TEST(ReliabilityInterrupt, SigintStopsReproduceWithNoReport) {
   ScratchDir dir("interrupt_repro");
   // A Fig. 2 map 50 times finer than the default (7001 x 361 points per
   // altitude): seconds of work after the handler is installed.
-  CliProcess p({"reproduce", "--out", "paper", "--no-figures", "--map-alpha", "-2:12:0.002", "--map-speed",
-                "120:300:0.5"},
-               dir.path());
-  ASSERT_TRUE(p.started());
-  ASSERT_TRUE(p.wait_for_handler(SIGINT, 20s));
-  std::this_thread::sleep_for(300ms);
-  p.send(SIGINT);
-  ASSERT_TRUE(p.wait(60s)) << "reproduce did not stop within 60 s of SIGINT";
-  EXPECT_TRUE(p.exited());
-  EXPECT_EQ(p.exit_code(), 130) << p.err();
-  EXPECT_NE(p.err().find("interrupted; no output written"), std::string::npos) << p.err();
+  interrupt_and_expect_clean_stop({"reproduce", "--out", "paper", "--no-figures", "--map-alpha", "-2:12:0.002",
+                                   "--map-speed", "120:300:0.5"},
+                                  dir, SIGINT);
   // The output directory may exist (it is created first); nothing is in it.
   if (fs::exists(dir / "paper")) {
     EXPECT_TRUE(fs::is_empty(dir / "paper")) << "files written by an interrupted reproduce";

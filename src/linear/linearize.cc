@@ -13,16 +13,6 @@
 namespace aerolpv {
 namespace {
 
-template <class Derived>
-nlohmann::json matrix_json(const Eigen::MatrixBase<Derived>& m) {
-  return json_matrix(m);
-}
-
-template <class Derived>
-nlohmann::json vector_json(const Eigen::MatrixBase<Derived>& v) {
-  return json_vector(v);
-}
-
 template <size_t N>
 nlohmann::json names_json(const std::array<std::string_view, N>& names) {
   nlohmann::json out = nlohmann::json::array();
@@ -77,14 +67,14 @@ std::string LinearModel::FullReport() const {
 
 nlohmann::json LinearModel::to_json() const {
   nlohmann::json j;
-  j["A"] = matrix_json(a);
-  j["B"] = matrix_json(b);
+  j["A"] = json_matrix(a);
+  j["B"] = json_matrix(b);
   j["states"] = names_json(kStateNames);
   j["inputs"] = names_json(kInputNames);
   j["units"] = {{"states", names_json(kStateUnits)}, {"inputs", names_json(kInputUnits)}};
-  j["x0"] = vector_json(x0);
-  j["u0"] = vector_json(u0);
-  j["xdot0"] = vector_json(xdot0);
+  j["x0"] = json_vector(x0);
+  j["u0"] = json_vector(u0);
+  j["xdot0"] = json_vector(xdot0);
   const ModalAnalysis m = modes();
   j["eigenvalues"] = m.to_json()["eigenvalues"];
   nlohmann::json modes_json = m.to_json();

@@ -72,8 +72,6 @@ DecompositionCoefficients FunctionDecomposition::interpolate(const Eigen::Vector
 }
 
 nlohmann::json FunctionDecomposition::to_json() const {
-  const auto mat = [](const auto& m) { return qlpv_internal::json_matrix(m); };
-  const auto vec = [](const auto& v) { return qlpv_internal::json_vector(v); };
   nlohmann::json j;
   j["alpha_rad"] = alpha_rad;
   j["speed_m_s"] = speed_m_s;
@@ -81,18 +79,18 @@ nlohmann::json FunctionDecomposition::to_json() const {
   j["index_order"] = "alpha fastest: p = i + n_alpha (j + n_speed k)";
   j["rows"] = {"alpha", "q", "speed", "theta", "altitude"};
   j["columns"] = {"alpha", "speed", "altitude"};
-  j["z_eq"] = vec(z_eq);
-  j["f_eq"] = mat(f_eq);
+  j["z_eq"] = json_vector(z_eq);
+  j["f_eq"] = json_matrix(f_eq);
   j["gamma"] = json_number(gamma);
   j["normalized"] = normalized;
-  j["scales"] = vec(scales);
+  j["scales"] = json_vector(scales);
   nlohmann::json jf = nlohmann::json::array(), jv = nlohmann::json::array(), je = nlohmann::json::array(),
                  jr = nlohmann::json::array(), js = nlohmann::json::array();
   for (size_t p = 0; p < size(); ++p) {
-    jf.push_back(mat(f[p]));
-    jv.push_back(vec(value[p]));
-    je.push_back(vec(eps[p]));
-    jr.push_back(vec(equality_residual[p]));
+    jf.push_back(json_matrix(f[p]));
+    jv.push_back(json_vector(value[p]));
+    je.push_back(json_vector(eps[p]));
+    jr.push_back(json_vector(equality_residual[p]));
     nlohmann::json st = nlohmann::json::array();
     for (LpStatus s : status[p]) st.push_back(std::string(to_string(s)));
     js.push_back(st);

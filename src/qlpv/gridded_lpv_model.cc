@@ -33,8 +33,6 @@ int GriddedLpvModel::num_converged() const {
 
 nlohmann::json GriddedLpvModel::to_json() const {
   using qlpv_internal::json_number;
-  const auto mat = [](const auto& m) { return qlpv_internal::json_matrix(m); };
-  const auto vec = [](const auto& v) { return qlpv_internal::json_vector(v); };
   nlohmann::json j;
   j["alpha_rad"] = alpha_rad;
   j["speed_m_s"] = speed_m_s;
@@ -43,11 +41,11 @@ nlohmann::json GriddedLpvModel::to_json() const {
   nlohmann::json ja = nlohmann::json::array(), jb = nlohmann::json::array(), jx = nlohmann::json::array(),
                  ju = nlohmann::json::array(), jr = nlohmann::json::array();
   for (size_t p = 0; p < size(); ++p) {
-    ja.push_back(mat(a[p]));
-    jb.push_back(mat(b[p]));
-    jx.push_back(vec(x_eq[p]));
-    ju.push_back(vec(u_eq[p]));
-    jr.push_back(vec(xdot_eq[p]));
+    ja.push_back(json_matrix(a[p]));
+    jb.push_back(json_matrix(b[p]));
+    jx.push_back(json_vector(x_eq[p]));
+    ju.push_back(json_vector(u_eq[p]));
+    jr.push_back(json_vector(xdot_eq[p]));
   }
   j["A"] = ja;
   j["B"] = jb;

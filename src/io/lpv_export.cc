@@ -372,6 +372,10 @@ json LpvExport::to_json() const {
   return j;
 }
 
+/// LpvExport::from_json without the translation of nlohmann's exceptions
+/// (defined below; from_json is the API).
+LpvExport lpv_export_from_json_unchecked(const json& j);
+
 LpvExport LpvExport::from_json(const json& j) {
   // A value of the wrong JSON type (a string where a bool is due, ...) makes
   // nlohmann throw type_error: bad data, not a program error.

@@ -132,10 +132,6 @@ struct LpvExport {
   static LpvExport from_json(const nlohmann::json& j);
 };
 
-/// LpvExport::from_json without the translation of nlohmann's exceptions
-/// (internal; from_json is the API).
-LpvExport lpv_export_from_json_unchecked(const nlohmann::json& j);
-
 /// Reads an export written as JSON (regular files up to 64 MiB).
 /// @throws DataError naming the file and the malformed key or value.
 LpvExport read_lpv_export_json(const std::filesystem::path& path);

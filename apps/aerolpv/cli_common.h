@@ -80,5 +80,7 @@ Command register_linearize(CLI::App& app);
 Command register_compare(CLI::App& app);
 Command register_reproduce(CLI::App& app);
 Command register_export(CLI::App& app);
+Command register_lpv_norm(CLI::App& app);
+Command register_lpv_synthesize(CLI::App& app);
 
 }  // namespace aerolpv::cli

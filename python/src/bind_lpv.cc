@@ -11,10 +11,13 @@
 #include "aerolpv/lpv/lpv_norm.h"
 #include "aerolpv/lpv/lpv_simulation.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
+#include "aerolpv/lpv/lpv_system_file.h"
+#include "aerolpv/lpv/synthesis_problem.h"
 #include "aerolpv/lti/hinf_norm.h"
 #include "aerolpv/lti/state_space.h"
 #include "aerolpv/sdp/sdp_solver.h"
 #include "bind_common.h"
+#include "bind_options.h"
 
 namespace aerolpv::python {
 
@@ -166,10 +169,9 @@ void bind_basis(py::module_& m) {
 }
 
 void bind_analysis_synthesis(py::module_& m) {
-  py::class_<lpv::LpvNormOptions>(m, "LpvNormOptions", "Options of lpv_norm: the basis of P(rho) and the strictness.")
-      .def(py::init<>())
-      .def_readwrite("basis", &lpv::LpvNormOptions::basis)
-      .def_readwrite("strictness", &lpv::LpvNormOptions::strictness);
+  bind_options<sdp::SdpOptions>(m, "SdpOptions", "Options of the SDP solver (DSDP) and of its independent LMI check.");
+  bind_options<lpv::LpvNormOptions>(m, "LpvNormOptions", "Options of lpv_norm: the basis of P(rho), the strictness, the SDP.")
+      .def_readwrite("basis", &lpv::LpvNormOptions::basis, "basis functions of P(rho); empty: constant P");
   py::class_<lpv::LpvNormResult>(m, "LpvNormResult", "LPV induced-L2 bounds: certified upper bound, nodal lower bound, SDP summary.")
       .def_property_readonly("status", [](const lpv::LpvNormResult& r) { return std::string(to_string(r.status)); })
       .def_readonly("upper_bound", &lpv::LpvNormResult::upper_bound)
@@ -178,7 +180,9 @@ void bind_analysis_synthesis(py::module_& m) {
       .def_readonly("message", &lpv::LpvNormResult::message)
       .def_readonly("sdp", &lpv::LpvNormResult::sdp)
       .def("ok", &lpv::LpvNormResult::ok)
-      .def("full_report", &lpv::LpvNormResult::FullReport);
+      .def("full_report", &lpv::LpvNormResult::FullReport)
+      .def("to_dict", [](const lpv::LpvNormResult& r) { return json_to_py(r.to_json()); },
+           "The report as a dict (what `aerolpv lpv-norm --json` prints; null for an infinite bound).");
   m.def("lpv_norm", &lpv::lpv_norm, py::arg("system"), py::arg("options") = lpv::LpvNormOptions{},
         "Induced-L2 bounds of a gridded LPV system (LPVTools' lpvnorm), certified by eigenvalues.");
 
@@ -187,13 +191,10 @@ void bind_analysis_synthesis(py::module_& m) {
                        std::vector<std::string> y) { return lpv::SynthesisChannels{d, u, e, y}; }),
            py::arg("disturbances"), py::arg("controls"), py::arg("errors"),
            py::arg("measurements") = std::vector<std::string>{});
-  py::class_<lpv::SynthesisOptions>(m, "SynthesisOptions", "Options of the LPV syntheses: bases, back-off, Lyapunov bound, strictness.")
-      .def(py::init<>())
-      .def_readwrite("x_basis", &lpv::SynthesisOptions::x_basis)
-      .def_readwrite("y_basis", &lpv::SynthesisOptions::y_basis)
-      .def_readwrite("backoff", &lpv::SynthesisOptions::backoff)
-      .def_readwrite("lyapunov_bound", &lpv::SynthesisOptions::lyapunov_bound)
-      .def_readwrite("strictness", &lpv::SynthesisOptions::strictness);
+  bind_options<lpv::SynthesisOptions>(m, "SynthesisOptions",
+                                      "Options of the LPV syntheses: bases, back-off, Lyapunov bound, strictness, SDP.")
+      .def_readwrite("x_basis", &lpv::SynthesisOptions::x_basis, "basis functions of X(rho); empty: constant")
+      .def_readwrite("y_basis", &lpv::SynthesisOptions::y_basis, "basis functions of Y(rho) (output feedback)");
   py::class_<lpv::SynthesisResult>(m, "SynthesisResult", "An LPV synthesis: status, gamma, the controller and its verification.")
       .def_property_readonly("status", [](const lpv::SynthesisResult& r) { return std::string(to_string(r.status)); })
       .def_readonly("gamma", &lpv::SynthesisResult::gamma)
@@ -203,7 +204,28 @@ void bind_analysis_synthesis(py::module_& m) {
       .def_readonly("controller_depends_on_rate", &lpv::SynthesisResult::controller_depends_on_rate)
       .def_readonly("message", &lpv::SynthesisResult::message)
       .def("ok", &lpv::SynthesisResult::ok)
-      .def("full_report", &lpv::SynthesisResult::FullReport);
+      .def("full_report", &lpv::SynthesisResult::FullReport)
+      .def("to_dict", [](const lpv::SynthesisResult& r) { return json_to_py(r.to_json()); },
+           "The report as a dict (what `aerolpv lpv-synthesize --json` prints).");
+  py::class_<lpv::SynthesisProblem>(m, "SynthesisProblem",
+                                    "A synthesis problem read from JSON (docs/lpv.md): the weighted plant, channels, bases, options.")
+      .def_readonly("name", &lpv::SynthesisProblem::name)
+      .def_readonly("plant", &lpv::SynthesisProblem::plant)
+      .def_readonly("channels", &lpv::SynthesisProblem::channels)
+      .def_property_readonly("controller", [](const lpv::SynthesisProblem& p) { return std::string(to_string(p.controller)); })
+      .def_readonly("x_basis", &lpv::SynthesisProblem::x_basis)
+      .def_readonly("y_basis", &lpv::SynthesisProblem::y_basis)
+      .def_readwrite("options", &lpv::SynthesisProblem::options);
+  m.def("read_synthesis_problem", [](const std::string& path) { return lpv::read_synthesis_problem(path); },
+        py::arg("path"), "Reads a JSON synthesis problem (the file `aerolpv lpv-synthesize` takes).");
+  m.def("solve_synthesis_problem", &lpv::solve_synthesis_problem, py::arg("problem"),
+        "Runs the synthesis the problem asks for (output or state feedback).");
+  m.def("write_lpv_system", [](const lpv::GriddedLpvSystem& s, const std::string& path) { lpv::write_lpv_system(s, path); },
+        py::arg("system"), py::arg("path"), "Writes an LPV system file (.json or .mat), atomically.");
+  m.def("load_lpv_system", [](const std::string& path) { return lpv::load_lpv_system(path); }, py::arg("path"),
+        "Reads an LPV system file or a model export as a GriddedLpvSystem.");
+  m.def("parse_basis", &lpv::parse_basis, py::arg("texts"), py::arg("system"),
+        "Basis functions from text: '1', 'rho', 'rho^2', 'cos(rho)', 'alpha*speed'.");
   m.def("synthesize_output_feedback", &lpv::synthesize_output_feedback, py::arg("plant"), py::arg("channels"),
         py::arg("options") = lpv::SynthesisOptions{}, "LPVTools' lpvsyn: full-order output feedback.");
   m.def("synthesize_state_feedback", &lpv::synthesize_state_feedback, py::arg("plant"), py::arg("channels"),

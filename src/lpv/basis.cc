@@ -1,7 +1,10 @@
 #include "aerolpv/lpv/basis.h"
 
+#include <cctype>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -97,6 +100,105 @@ BasisEvaluation evaluate_basis(const std::vector<BasisFunction>& basis, const Ei
     e.gradient.col(k) = g;
   }
   return e;
+}
+
+namespace {
+
+std::string_view trim(std::string_view t) {
+  while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
+  while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.remove_suffix(1);
+  return t;
+}
+
+std::string known_parameters(const GriddedLpvSystem& system) {
+  std::string names;
+  for (const auto& p : system.parameters()) names += (names.empty() ? "" : ", ") + p.name;
+  return names;
+}
+
+BasisFunction parse_factor(std::string_view factor, std::string_view text, const GriddedLpvSystem& system) {
+  const int np = system.num_parameters();
+  std::string_view base = factor;
+  int exponent = 1;
+  if (const size_t caret = factor.rfind('^'); caret != std::string_view::npos) {
+    base = trim(factor.substr(0, caret));
+    const std::string e(trim(factor.substr(caret + 1)));
+    size_t used = 0;
+    try {
+      exponent = std::stoi(e, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (e.empty() || used != e.size() || exponent < 1 || exponent > 20) {
+      throw InputError(fmt::format("basis '{}': exponent '{}' must be an integer in [1, 20]", text, e));
+    }
+  }
+  auto parameter = [&](std::string_view name) {
+    for (int i = 0; i < np; ++i) {
+      if (system.parameters()[i].name == name) return i;
+    }
+    throw InputError(fmt::format("basis '{}': '{}' is not a scheduling parameter (known: {})", text, name,
+                                 known_parameters(system)));
+  };
+  BasisFunction f;
+  if (base == "1") {
+    f = constant_basis(np);
+  } else if (const size_t open = base.find('('); open != std::string_view::npos) {
+    if (base.back() != ')') throw InputError(fmt::format("basis '{}': '{}' lacks its closing ')'", text, base));
+    const std::string_view fn = trim(base.substr(0, open));
+    const std::string_view arg = trim(base.substr(open + 1, base.size() - open - 2));
+    const int i = parameter(arg);
+    using Fn = double (*)(double);
+    Fn value = nullptr, derivative = nullptr;
+    if (fn == "cos") {
+      value = [](double x) { return std::cos(x); };
+      derivative = [](double x) { return -std::sin(x); };
+    } else if (fn == "sin") {
+      value = [](double x) { return std::sin(x); };
+      derivative = [](double x) { return std::cos(x); };
+    } else if (fn == "exp") {
+      value = [](double x) { return std::exp(x); };
+      derivative = value;
+    } else {
+      throw InputError(fmt::format("basis '{}': unknown function '{}' (allowed: cos, sin, exp)", text, fn));
+    }
+    f = {fmt::format("{}({})", fn, arg), [i, value](const Eigen::VectorXd& r) { return value(r(i)); },
+         [i, np, derivative](const Eigen::VectorXd& r) {
+           Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
+           g(i) = derivative(r(i));
+           return g;
+         }};
+  } else {
+    f = parameter_basis(parameter(base), np, std::string(base));
+  }
+  return exponent == 1 ? f : power(f, exponent);
+}
+
+}  // namespace
+
+BasisFunction parse_basis_function(std::string_view text, const GriddedLpvSystem& system) {
+  const std::string_view t = trim(text);
+  if (t.empty()) throw InputError("basis: an empty basis function; use '1' for the constant");
+  std::optional<BasisFunction> result;
+  size_t start = 0;
+  while (start <= t.size()) {
+    const size_t star = t.find('*', start);
+    const std::string_view factor = trim(t.substr(start, star == std::string_view::npos ? t.npos : star - start));
+    if (factor.empty()) throw InputError(fmt::format("basis '{}': an empty factor around '*'", t));
+    BasisFunction f = parse_factor(factor, t, system);
+    result = result ? product(*result, f) : f;
+    if (star == std::string_view::npos) break;
+    start = star + 1;
+  }
+  result->name = std::string(t);
+  return *result;
+}
+
+std::vector<BasisFunction> parse_basis(const std::vector<std::string>& texts, const GriddedLpvSystem& system) {
+  std::vector<BasisFunction> basis;
+  basis.reserve(texts.size());
+  for (const auto& t : texts) basis.push_back(parse_basis_function(t, system));
+  return basis;
 }
 
 }  // namespace aerolpv::lpv

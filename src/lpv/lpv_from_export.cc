@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "aerolpv/lpv/lpv_system_file.h"
 #include "aerolpv/model/state.h"
 
 namespace aerolpv::lpv {
@@ -34,6 +35,11 @@ GriddedLpvSystem lpv_system_from_export(const LpvExport& e, const ExportRateBoun
 
 GriddedLpvSystem read_lpv_system(const std::filesystem::path& path, const ExportRateBounds& rates) {
   return lpv_system_from_export(read_lpv_export(path), rates);
+}
+
+GriddedLpvSystem load_lpv_system(const std::filesystem::path& path) {
+  if (is_lpv_system_file(path)) return read_lpv_system_file(path);
+  return read_lpv_system(path);
 }
 
 }  // namespace aerolpv::lpv

@@ -1,5 +1,6 @@
 // Induced-L2 analysis of a gridded LPV system: nodal H-infinity norms and the
 // bounded-real-lemma upper bound, certified by eigenvalues.
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/core/stopwatch.h"
 #include "aerolpv/lpv/lpv_norm.h"
 
@@ -9,6 +10,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "lmi_terms.h"
 #include "plant_partition.h"
@@ -42,6 +44,7 @@ std::vector<NodeAnalysis> analyse_nodes(const GriddedLpvSystem& system) {
 
 LpvNormResult lpv_norm(const GriddedLpvSystem& system, const LpvNormOptions& options) {
   using internal::BasisMatrixVariable;
+  validate_options(options, "LPV norm options");
   LpvNormResult r;
   r.rate_bounded = !options.basis.empty();
   const auto t0 = Clock::now();
@@ -154,6 +157,28 @@ LpvNormResult lpv_norm(const GriddedLpvSystem& system, const LpvNormOptions& opt
   r.message = fmt::format("certified: every LMI has largest eigenvalue <= {:.3e} at gamma = {:.10g}",
                           worst, g);
   return r;
+}
+
+nlohmann::json LpvNormResult::to_json() const {
+  nlohmann::json nodes_json = nlohmann::json::array();
+  for (const auto& n : nodes) {
+    nlohmann::json poles_json = nlohmann::json::array();
+    for (const auto& p : n.poles) {
+      poles_json.push_back({{"real", json_number(p.value.real())}, {"imag", json_number(p.value.imag())},
+                            {"damping", json_number(p.damping)},
+                            {"natural_frequency_rad_s", json_number(p.natural_frequency_rad_s)}});
+    }
+    nodes_json.push_back({{"node", n.node}, {"point", n.point}, {"stable", n.hinf.stable},
+                          {"hinf_norm", json_number(n.hinf.norm)},
+                          {"peak_frequency_rad_s", json_number(n.hinf.peak_frequency_rad_s)}, {"poles", poles_json}});
+  }
+  return {{"status", std::string(to_string(status))}, {"message", message}, {"rate_bounded", rate_bounded},
+          {"upper_bound", status == LpvNormStatus::kBounded ? json_number(upper_bound) : nullptr},
+          {"lower_bound", json_number(lower_bound)}, {"worst_node", worst_node},
+          {"worst_lmi_eigenvalue", status == LpvNormStatus::kBounded ? json_number(worst_lmi_eigenvalue) : nullptr},
+          {"num_lmis", num_lmis}, {"nodes", nodes_json}, {"sdp", sdp.to_json()},
+          {"assembly_time_s", assembly_time_s}, {"analysis_time_s", analysis_time_s},
+          {"certification_time_s", certification_time_s}};
 }
 
 std::string LpvNormResult::BriefReport() const {

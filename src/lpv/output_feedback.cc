@@ -204,9 +204,7 @@ SynthesisResult synthesize_output_feedback(const GriddedLpvSystem& plant,
                                            const SynthesisChannels& channels,
                                            const SynthesisOptions& options) {
   const std::string what = "output-feedback synthesis";
-  if (!(options.backoff >= 0.0) || !std::isfinite(options.backoff)) {
-    throw InputError(fmt::format("{}: backoff = {} must be >= 0", what, options.backoff));
-  }
+  validate_options(options, "synthesis options");
   const auto idx = internal::resolve_channels(plant, channels, true, what);
   const auto t0 = Clock::now();
   SynthesisResult r;

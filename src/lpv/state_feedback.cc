@@ -69,9 +69,7 @@ SfProblem build(const GriddedLpvSystem& plant, const std::vector<internal::Parti
 SynthesisResult synthesize_state_feedback(const GriddedLpvSystem& plant, const SynthesisChannels& channels,
                                           const SynthesisOptions& options) {
   const std::string what = "state-feedback synthesis";
-  if (!(options.backoff >= 0.0) || !std::isfinite(options.backoff)) {
-    throw InputError(fmt::format("{}: backoff = {} must be >= 0", what, options.backoff));
-  }
+  validate_options(options, "synthesis options");
   auto idx = internal::resolve_channels(plant, channels, false, what);
   const auto t0 = Clock::now();
   SynthesisResult r;

@@ -1,6 +1,8 @@
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "aerolpv/core/error.h"
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
 #include "lmi_terms.h"
 #include "plant_partition.h"
@@ -38,6 +40,31 @@ std::string SynthesisResult::FullReport() const {
                      v.worst_lmi_eigenvalue, v.lmi_holds ? "" : "  FAILS");
   }
   return s;
+}
+
+nlohmann::json SynthesisResult::to_json() const {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& v : verification) {
+    nodes.push_back({{"node", v.node}, {"point", v.point}, {"stable", v.stable},
+                     {"max_real_pole", json_number(v.max_real_pole)}, {"min_damping", json_number(v.min_damping)},
+                     {"hinf_norm", json_number(v.hinf_norm)},
+                     {"worst_lmi_eigenvalue", json_number(v.worst_lmi_eigenvalue)},
+                     {"lmi_scale", json_number(v.lmi_scale)}, {"lmi_holds", v.lmi_holds}});
+  }
+  const bool found = status == SynthesisStatus::kVerified || status == SynthesisStatus::kNotVerified;
+  nlohmann::json j = {{"status", std::string(to_string(status))}, {"message", message},
+                      {"rate_bounded", rate_bounded},
+                      {"gamma", found ? json_number(gamma) : nullptr},
+                      {"gamma_optimal", found ? json_number(gamma_optimal) : nullptr},
+                      {"worst_nodal_norm", found ? json_number(worst_nodal_norm) : nullptr},
+                      {"controller_states", controller.num_states()},
+                      {"controller_depends_on_rate", controller_depends_on_rate},
+                      {"verification", nodes}, {"stage1", stage1.to_json()},
+                      {"reconstruction_sdps", reconstruction_sdps},
+                      {"assembly_time_s", assembly_time_s}, {"solve_time_s", solve_time_s},
+                      {"reconstruction_time_s", reconstruction_time_s}, {"verification_time_s", verification_time_s}};
+  if (stage2.status != sdp::SdpStatus::kNotSolved) j["stage2"] = stage2.to_json();
+  return j;
 }
 
 GriddedLpvSystem close_loop(const GriddedLpvSystem& plant, const GriddedLpvSystem& controller,

@@ -15,6 +15,7 @@ extern "C" {
 }
 
 #include "aerolpv/core/error.h"
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/sdp/sdpa_format.h"
 
 namespace aerolpv::sdp {
@@ -83,23 +84,7 @@ std::string_view solution_type_words(DSDPSolutionType t) {
   return "unknown";
 }
 
-void check_options(const SdpOptions& o) {
-  if (!(o.gap_tolerance > 0.0 && o.gap_tolerance < 1.0)) {
-    throw InputError(fmt::format("SDP options: gap_tolerance = {} must be in (0, 1)", o.gap_tolerance));
-  }
-  if (o.max_iterations < 1 || o.max_iterations > 100000) {
-    throw InputError(fmt::format("SDP options: max_iterations = {} must be in [1, 100000]",
-                                 o.max_iterations));
-  }
-  if (!(o.variable_bound > 0.0) || !std::isfinite(o.variable_bound)) {
-    throw InputError(fmt::format("SDP options: variable_bound = {} must be positive and finite",
-                                 o.variable_bound));
-  }
-  if (!(o.feasibility_tolerance >= 0.0) || !std::isfinite(o.feasibility_tolerance)) {
-    throw InputError(fmt::format("SDP options: feasibility_tolerance = {} must be >= 0",
-                                 o.feasibility_tolerance));
-  }
-}
+void check_options(const SdpOptions& o) { validate_options(o, "SDP options"); }
 
 // The DSDP run. Variables that occur in no LMI are left out of DSDP (its
 // Schur matrix would be singular); `used` maps DSDP's y to our x.
@@ -318,6 +303,15 @@ SdpSummary solve(const LmiProblem& problem, const SdpOptions& options) {
     s.message = "converged; every LMI holds at the solution";
   }
   return s;
+}
+
+nlohmann::json SdpSummary::to_json() const {
+  return {{"status", std::string(to_string(status))}, {"message", message}, {"solver_status", solver_status},
+          {"primal_objective", json_number(primal_objective)}, {"dual_objective", json_number(dual_objective)},
+          {"gap", json_number(gap)}, {"iterations", iterations}, {"num_variables", num_variables},
+          {"num_lmis", num_lmis}, {"verified", verified}, {"worst_max_eigenvalue", json_number(worst_max_eigenvalue)},
+          {"assembly_time_s", assembly_time_s}, {"solve_time_s", solve_time_s},
+          {"verification_time_s", verification_time_s}};
 }
 
 std::string SdpSummary::BriefReport() const {

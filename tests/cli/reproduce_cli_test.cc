@@ -18,47 +18,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "test_utilities/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
+using aerolpv::testing::CliRun;
+using aerolpv::testing::slurp;
 
-/// A scratch directory per test process, removed at exit.
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("aerolpv_reproduce_cli_test_" + std::to_string(::getpid()));
-  Scratch() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
+fs::path scratch_dir() { return aerolpv::testing::cli_scratch_dir(); }
 
-fs::path scratch_dir() {
-  static const Scratch scratch;
-  return scratch.dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun run(const std::string& args) {
-  const fs::path out = scratch_dir() / "stdout.txt", err = scratch_dir() / "stderr.txt";
-  const std::string cmd = std::string(AEROLPV_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+CliRun run(const std::string& args) { return aerolpv::testing::run_cli(args); }
 
 bool has_nan_text(const std::string& s) {
   return std::regex_search(s, std::regex(R"((^|[^A-Za-z])(nan|NaN|NAN|inf|Inf)([^A-Za-z]|$))"));

@@ -46,10 +46,11 @@ endif()
 
 # The readers of LPV exports (JSON and .mat) sit in files that also build
 # exports from the models, so their targets link the whole library after an
-# instrumented copy of the two io files (the linker takes those symbols
+# instrumented copy of the three io files (the linker takes those symbols
 # from the first archive that has them).
 add_library(aerolpv_fuzz_export STATIC
-  ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc)
+  ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc
+  ${PROJECT_SOURCE_DIR}/src/io/mat_file.cc)
 target_include_directories(aerolpv_fuzz_export PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(aerolpv_fuzz_export PUBLIC aerolpv_fuzz_parsers aerolpv PkgConfig::MATIO)
 target_compile_options(aerolpv_fuzz_export PRIVATE -fsanitize=fuzzer-no-link)

@@ -94,3 +94,51 @@ def test_exported_jacobian_grid_as_an_lpv_system(exports, tmp_path):
     r = a.lpv_norm(s)
     assert r.status in ("unstable_node", "bounded", "infeasible")
     assert not math.isnan(r.upper_bound)
+
+
+def test_options_classes_come_from_the_schema():
+    o = a.SynthesisOptions(backoff=0.05, sdp=a.SdpOptions(gap_tolerance=1e-6))
+    assert o.backoff == 0.05 and o.sdp.gap_tolerance == 1e-6
+    o.sdp.max_iterations = 50  # nested options are edited in place
+    assert o.to_dict()["sdp"]["max_iterations"] == 50
+    back = a.SynthesisOptions.from_dict(o.to_dict())
+    assert back.to_dict() == o.to_dict()
+    assert "backoff=0.05" in repr(o)
+    for field in ("backoff", "lyapunov_bound", "strictness", "same_basis_for_y", "sdp"):
+        assert field in a.SynthesisOptions.__doc__
+    with pytest.raises(TypeError, match="unknown option 'bogus'"):
+        a.SynthesisOptions(bogus=1)
+    with pytest.raises(ValueError, match=r"backoff = -1 is outside \[0, 10\]"):
+        o.backoff = -1
+    with pytest.raises(ValueError, match=r"sdp.gap_tolerance = 2 must be a number in \(0, 0.5\]"):
+        a.SynthesisOptions.from_dict({"sdp": {"gap_tolerance": 2}})
+    with pytest.raises(ValueError, match="unknown option"):
+        a.LpvNormOptions.from_dict({"strict": 1e-7})
+
+
+def test_lpv_system_files_read_by_scipy_and_back(tmp_path):
+    scipy_io = pytest.importorskip("scipy.io")
+    s = delta_commutator()
+    a.write_lpv_system(s, str(tmp_path / "d.mat"))
+    a.write_lpv_system(s, str(tmp_path / "d.json"))
+    m = scipy_io.loadmat(str(tmp_path / "d.mat"))
+    assert m["A"].shape == (2, 2, 10) and m["B"].shape == (2, 1, 10)
+    for k in range(s.num_nodes):
+        np.testing.assert_array_equal(m["A"][:, :, k], s.node(k).A)
+        np.testing.assert_array_equal(m["C"][:, :, k], s.node(k).C)
+    np.testing.assert_array_equal(m["grid_1"].ravel(), np.linspace(-1, 1, 10))
+    assert [str(x[0]) for x in m["parameter_names"].ravel()] == ["delta"]
+    assert np.isinf(m["rate_max"]).all()
+    for name in ("d.mat", "d.json"):
+        back = a.load_lpv_system(str(tmp_path / name))
+        assert back.num_nodes == 10
+        np.testing.assert_array_equal(back.node(3).B, s.node(3).B)
+
+
+def test_synthesis_problem_file_from_python():
+    p = a.read_synthesis_problem(str(ROOT / "examples" / "lpv" / "rotation_problem.json"))
+    assert p.controller == "output_feedback"
+    assert p.x_basis == ["1", "cos(rho)", "sin(rho)"]
+    assert p.options.backoff == 0.02
+    assert p.plant.num_states == 8
+    assert [b.name for b in a.parse_basis(["1", "rho^2"], p.plant)] == ["1", "rho^2"]

@@ -27,14 +27,10 @@
 #include <string>
 
 #include "aerolpv/io/lpv_export.h"
+#include "aerolpv/io/mat_file.h"
 
 namespace aerolpv {
 
-/// MATLAB file version of write_lpv_mat.
-enum class MatVersion {
-  kV5,   ///< MAT 5 with zlib compression
-  kV73,  ///< MAT 7.3 (HDF5)
-};
 
 /// Writes `data` as a `.mat` file (see the file comment), atomically.
 /// @throws InputError for invalid data (LpvExport::Validate), OutputError if

@@ -50,6 +50,16 @@ BasisFunction tabulated_basis(std::string name, const GriddedLpvSystem& system,
 std::vector<BasisFunction> polynomial_basis(const GriddedLpvSystem& system,
                                             std::string_view parameter, int degree);
 
+/// A basis function from its text, for files and the command line
+/// (`1`, `rho`, `rho^2`, `cos(rho)`, `sin(rho)^2`, `alpha*speed`,
+/// `exp(rho)`): a product (`*`) of factors, each `1`, a parameter name or
+/// `cos|sin|exp(<parameter>)`, optionally raised to a positive integer power
+/// `^k`. The parameter names are those of `system`. InputError names the
+/// text, the offending part and what is allowed.
+BasisFunction parse_basis_function(std::string_view text, const GriddedLpvSystem& system);
+/// Each entry of `texts` through parse_basis_function.
+std::vector<BasisFunction> parse_basis(const std::vector<std::string>& texts, const GriddedLpvSystem& system);
+
 /// Values (K) and gradients (num_parameters x K) of a basis at a point.
 struct BasisEvaluation {
   Eigen::VectorXd value;

@@ -36,4 +36,9 @@ GriddedLpvSystem lpv_system_from_export(const LpvExport& e, const ExportRateBoun
 /// Reads `.mat` or `.json` (io/lpv_export.h) and converts it.
 GriddedLpvSystem read_lpv_system(const std::filesystem::path& path, const ExportRateBounds& rates = kUnboundedRates);
 
+/// Any LPV file aerolpv writes: an LPV system file (lpv/lpv_system_file.h,
+/// e.g. a controller) as it is, or a model export (rate-unbounded; set rate
+/// bounds with GriddedLpvSystem::with_rate_bounds). @throws DataError.
+GriddedLpvSystem load_lpv_system(const std::filesystem::path& path);
+
 }  // namespace aerolpv::lpv

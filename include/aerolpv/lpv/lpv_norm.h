@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
@@ -37,6 +38,13 @@ struct LpvNormOptions {
   /// Strict LMIs are imposed as `<= -strictness I`.
   double strictness = 1e-7;
   sdp::SdpOptions sdp;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("strictness", &strictness).at_least(0).at_most(1)
+                 .described("strict LMIs are imposed as <= -strictness I"));
+    a->Visit(field("sdp", &sdp).described("SDP solver options"));
+  }
 };
 
 /// The LTI analysis of one node.
@@ -73,6 +81,9 @@ struct LpvNormResult {
   bool ok() const { return status == LpvNormStatus::kBounded; }
   std::string BriefReport() const;
   std::string FullReport() const;
+  /// Status, bounds, per-node analysis, SDP summary and times; an infinite
+  /// or unset bound is null, never a number.
+  nlohmann::json to_json() const;
 };
 
 /// Analyses `system` (all its inputs to all its outputs).

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
@@ -54,6 +55,19 @@ struct SynthesisOptions {
   double lyapunov_bound = 1e5;
   double strictness = 1e-6;  ///< strict LMIs are imposed as <= -strictness I
   sdp::SdpOptions sdp;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("same_basis_for_y", &same_basis_for_y)
+                 .described("Y(rho) uses the basis of X(rho) when no y basis is given"));
+    a->Visit(field("backoff", &backoff).at_least(0).at_most(10)
+                 .described("re-solve at (1 + backoff) gamma_opt for a better-conditioned controller; 0: none"));
+    a->Visit(field("lyapunov_bound", &lyapunov_bound).above(0).at_most(1e12)
+                 .described("X(rho), Y(rho) <= lyapunov_bound I in the back-off stage"));
+    a->Visit(field("strictness", &strictness).at_least(0).at_most(1)
+                 .described("strict LMIs are imposed as <= -strictness I"));
+    a->Visit(field("sdp", &sdp).described("SDP solver options"));
+  }
 };
 
 /// Names of the plant's channels.
@@ -112,6 +126,9 @@ struct SynthesisResult {
   bool ok() const { return status == SynthesisStatus::kVerified; }
   std::string BriefReport() const;
   std::string FullReport() const;
+  /// Status, gammas, per-node verification, stage summaries and times (the
+  /// controller itself is written with lpv/lpv_system_file.h).
+  nlohmann::json to_json() const;
 };
 
 SynthesisResult synthesize_state_feedback(const GriddedLpvSystem& plant,

@@ -18,7 +18,9 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/options_schema.h"
 #include "aerolpv/sdp/lmi_problem.h"
 
 namespace aerolpv::sdp {
@@ -48,6 +50,20 @@ struct SdpOptions {
   /// Non-empty: the problem is also written there in SDPA format
   /// (sdp/sdpa_format.h) before it is solved, for a second solver.
   std::filesystem::path sdpa_path;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("gap_tolerance", &gap_tolerance).above(0).at_most(0.5)
+                 .described("DSDP's relative duality-gap tolerance"));
+    a->Visit(field("max_iterations", &max_iterations).at_least(1).at_most(100000)
+                 .described("DSDP's iteration limit"));
+    a->Visit(field("variable_bound", &variable_bound).above(0).at_most(1e15)
+                 .described("bound on every decision variable, |x_i| <= bound"));
+    a->Visit(field("feasibility_tolerance", &feasibility_tolerance).at_least(0).at_most(1)
+                 .described("relative tolerance of the independent eigenvalue check of every LMI"));
+    a->Visit(field("verbose", &verbose).described("print DSDP's iteration monitor"));
+    a->Visit(field("sdpa_path", &sdpa_path).described("also write each SDP there in SDPA format"));
+  }
 };
 
 /// Result of the independent check of one LMI at the returned x.
@@ -83,6 +99,8 @@ struct SdpSummary {
   std::string BriefReport() const;
   /// A table with every LMI check.
   std::string FullReport() const;
+  /// Status, objectives, gap, iterations, times, the worst LMI eigenvalue.
+  nlohmann::json to_json() const;
 };
 
 /// Solves `problem` and verifies the result. Never throws for a solver

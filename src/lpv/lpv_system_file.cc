@@ -12,6 +12,7 @@
 #include "aerolpv/io/mat_file.h"
 #include "aerolpv/tables/table_csv.h"
 #include "aerolpv/version.h"
+#include "json_read.h"
 
 namespace aerolpv::lpv {
 namespace {
@@ -26,25 +27,10 @@ std::string lower_extension(const fs::path& p) {
   return e;
 }
 
-const json& member(const json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(fmt::format("{}: '{}' is missing", where, key));
-  return j.at(key);
-}
-
 double number_or_inf(const json& j, double if_null, const std::string& where) {
   if (j.is_null()) return if_null;
   if (!j.is_number()) throw InputError(fmt::format("{} = {} must be a number or null", where, j.dump()));
   return j.get<double>();
-}
-
-std::vector<std::string> strings(const json& j, const std::string& where) {
-  if (!j.is_array()) throw InputError(fmt::format("{} must be an array of strings", where));
-  std::vector<std::string> out;
-  for (const auto& s : j) {
-    if (!s.is_string()) throw InputError(fmt::format("{} must be an array of strings, has {}", where, s.dump()));
-    out.push_back(s.get<std::string>());
-  }
-  return out;
 }
 
 Eigen::MatrixXd matrix(const json& j, int rows, int cols, const std::string& where) {
@@ -201,16 +187,16 @@ GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context)
     throw InputError(fmt::format("{}: not an LPV system (\"format\" must be \"{}\")", context, kLpvSystemFormat));
   }
   std::vector<SchedulingParameter> params;
-  const json& jp = member(j, "parameters", context);
+  const json& jp = internal::required(j, "parameters", context);
   if (!jp.is_array()) throw InputError(fmt::format("{}: 'parameters' must be an array", context));
   for (size_t i = 0; i < jp.size(); ++i) {
     const std::string where = fmt::format("{}: parameters[{}]", context, i);
     SchedulingParameter p;
-    const json& name = member(jp[i], "name", where);
+    const json& name = internal::required(jp[i], "name", where);
     if (!name.is_string()) throw InputError(fmt::format("{}.name must be a string", where));
     p.name = name.get<std::string>();
     p.unit = jp[i].value("unit", std::string());
-    const json& grid = member(jp[i], "grid", where);
+    const json& grid = internal::required(jp[i], "grid", where);
     if (!grid.is_array()) throw InputError(fmt::format("{}.grid must be an array of numbers", where));
     for (const auto& g : grid) {
       if (!g.is_number()) throw InputError(fmt::format("{}.grid has {}, not a number", where, g.dump()));
@@ -220,9 +206,9 @@ GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context)
     p.rate_max = jp[i].contains("rate_max") ? number_or_inf(jp[i]["rate_max"], kInf, where + ".rate_max") : kInf;
     params.push_back(std::move(p));
   }
-  const auto xs = strings(member(j, "state_names", context), context + ": state_names");
-  const auto us = strings(member(j, "input_names", context), context + ": input_names");
-  const auto ys = strings(member(j, "output_names", context), context + ": output_names");
+  const auto xs = internal::string_list(internal::required(j, "state_names", context), context + ": state_names");
+  const auto us = internal::string_list(internal::required(j, "input_names", context), context + ": input_names");
+  const auto ys = internal::string_list(internal::required(j, "output_names", context), context + ": output_names");
   const int n = static_cast<int>(xs.size()), m = static_cast<int>(us.size()), p = static_cast<int>(ys.size());
   std::vector<bool> mask;
   if (j.contains("mask")) {
@@ -232,15 +218,15 @@ GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context)
       mask.push_back(b.get<bool>());
     }
   }
-  const json& jn = member(j, "nodes", context);
+  const json& jn = internal::required(j, "nodes", context);
   if (!jn.is_array()) throw InputError(fmt::format("{}: 'nodes' must be an array", context));
   std::vector<lti::StateSpace> nodes;
   for (size_t k = 0; k < jn.size(); ++k) {
     const std::string where = fmt::format("{}: nodes[{}]", context, k);
-    nodes.push_back({matrix(member(jn[k], "A", where), n, n, where + ".A"),
-                     matrix(member(jn[k], "B", where), n, m, where + ".B"),
-                     matrix(member(jn[k], "C", where), p, n, where + ".C"),
-                     matrix(member(jn[k], "D", where), p, m, where + ".D"), xs, us, ys});
+    nodes.push_back({matrix(internal::required(jn[k], "A", where), n, n, where + ".A"),
+                     matrix(internal::required(jn[k], "B", where), n, m, where + ".B"),
+                     matrix(internal::required(jn[k], "C", where), p, n, where + ".C"),
+                     matrix(internal::required(jn[k], "D", where), p, m, where + ".D"), xs, us, ys});
   }
   return GriddedLpvSystem(std::move(params), std::move(nodes), std::move(mask));
 }

@@ -11,6 +11,7 @@
 #include "aerolpv/lpv/lpv_from_export.h"
 #include "aerolpv/lpv/lpv_system_file.h"
 #include "aerolpv/tables/table_csv.h"
+#include "json_read.h"
 
 namespace aerolpv::lpv {
 namespace {
@@ -18,20 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const json& need(const json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(fmt::format("{}: '{}' is missing", where, key));
-  return j.at(key);
-}
-
-std::vector<std::string> names(const json& j, const std::string& where) {
-  if (!j.is_array()) throw InputError(fmt::format("{} must be an array of signal names", where));
-  std::vector<std::string> out;
-  for (const auto& s : j) {
-    if (!s.is_string()) throw InputError(fmt::format("{} has {}, not a signal name", where, s.dump()));
-    out.push_back(s.get<std::string>());
-  }
-  return out;
-}
+using internal::required;
+using internal::string_list;
 
 double number(const json& j, const std::string& where) {
   if (!j.is_number()) throw InputError(fmt::format("{} = {} must be a number", where, j.dump()));
@@ -69,7 +58,7 @@ GriddedLpvSystem load_plant(const json& j, const fs::path& base_dir, const std::
   if (j.is_object() && j.contains("format")) {
     plant = lpv_system_from_json(j, where);
   } else {
-    const json& file = need(j, "file", where);
+    const json& file = required(j, "file", where);
     if (!file.is_string()) throw InputError(fmt::format("{}.file must be a file name", where));
     fs::path path = file.get<std::string>();
     if (path.is_relative()) path = base_dir / path;
@@ -92,16 +81,16 @@ GriddedLpvSystem load_plant(const json& j, const fs::path& base_dir, const std::
 }
 
 lti::StateSpace block(const json& j, const std::string& where) {
-  const auto inputs = names(need(j, "inputs", where), where + ".inputs");
-  const auto outputs = names(need(j, "outputs", where), where + ".outputs");
+  const auto inputs = string_list(required(j, "inputs", where), where + ".inputs");
+  const auto outputs = string_list(required(j, "outputs", where), where + ".outputs");
   const std::string name = j.value("name", std::string());
   if (j.contains("transfer_function")) {
     const json& tf = j["transfer_function"];
     if (inputs.size() != 1 || outputs.size() != 1) {
       throw InputError(fmt::format("{}: a transfer_function block has one input and one output", where));
     }
-    return lti::transfer_function(numbers(need(tf, "num", where + ".transfer_function"), where + ".num"),
-                                  numbers(need(tf, "den", where + ".transfer_function"), where + ".den"),
+    return lti::transfer_function(numbers(required(tf, "num", where + ".transfer_function"), where + ".num"),
+                                  numbers(required(tf, "den", where + ".transfer_function"), where + ".den"),
                                   inputs[0], outputs[0], name.empty() ? "" : name + "_x");
   }
   if (j.contains("gain")) {
@@ -119,11 +108,11 @@ lti::StateSpace block(const json& j, const std::string& where) {
   if (j.contains("state_space")) {
     const json& ss = j["state_space"];
     const std::string w = where + ".state_space";
-    const Eigen::MatrixXd A = matrix(need(ss, "A", w), w + ".A");
+    const Eigen::MatrixXd A = matrix(required(ss, "A", w), w + ".A");
     std::vector<std::string> states;
     for (Eigen::Index i = 0; i < A.rows(); ++i) states.push_back(fmt::format("{}_x{}", name.empty() ? outputs[0] : name, i + 1));
-    return lti::make_state_space(A, matrix(need(ss, "B", w), w + ".B"), matrix(need(ss, "C", w), w + ".C"),
-                                 matrix(need(ss, "D", w), w + ".D"), states, inputs, outputs);
+    return lti::make_state_space(A, matrix(required(ss, "B", w), w + ".B"), matrix(required(ss, "C", w), w + ".C"),
+                                 matrix(required(ss, "D", w), w + ".D"), states, inputs, outputs);
   }
   throw InputError(fmt::format("{}: a block needs transfer_function, gain or state_space", where));
 }
@@ -152,7 +141,7 @@ SynthesisProblem synthesis_problem_from_json(const json& j, const fs::path& base
   }
   SynthesisProblem p;
   p.name = context;
-  GriddedLpvSystem plant = load_plant(need(j, "plant", context), base_dir, context + ": plant");
+  GriddedLpvSystem plant = load_plant(required(j, "plant", context), base_dir, context + ": plant");
   if (j.contains("blocks") || j.contains("sums")) {
     std::vector<lti::StateSpace> blocks;
     const json empty = json::array();
@@ -164,10 +153,10 @@ SynthesisProblem synthesis_problem_from_json(const json& j, const fs::path& base
     if (!js.is_array()) throw InputError(fmt::format("{}: sums must be an array", context));
     for (size_t i = 0; i < js.size(); ++i) {
       const std::string w = fmt::format("{}: sums[{}]", context, i);
-      const json& out = need(js[i], "output", w);
+      const json& out = required(js[i], "output", w);
       if (!out.is_string()) throw InputError(fmt::format("{}.output must be a signal name", w));
       lti::Summation s{out.get<std::string>(), {}};
-      const json& terms = need(js[i], "terms", w);
+      const json& terms = required(js[i], "terms", w);
       if (!terms.is_array()) throw InputError(fmt::format("{}.terms must be an array of [signal, gain]", w));
       for (const auto& t : terms) {
         if (!t.is_array() || t.size() != 2 || !t[0].is_string() || !t[1].is_number()) {
@@ -179,24 +168,24 @@ SynthesisProblem synthesis_problem_from_json(const json& j, const fs::path& base
     }
     std::vector<LpvBlock> all = {LpvBlock(plant)};
     for (const auto& b : blocks) all.emplace_back(b);
-    p.plant = connect(all, sums, names(need(j, "inputs", context), context + ": inputs"),
-                      names(need(j, "outputs", context), context + ": outputs"));
+    p.plant = connect(all, sums, string_list(required(j, "inputs", context), context + ": inputs"),
+                      string_list(required(j, "outputs", context), context + ": outputs"));
   } else {
     p.plant = std::move(plant);
   }
-  const json& ch = need(j, "channels", context);
+  const json& ch = required(j, "channels", context);
   const std::string cw = context + ": channels";
-  p.channels.disturbances = names(need(ch, "disturbances", cw), cw + ".disturbances");
-  p.channels.controls = names(need(ch, "controls", cw), cw + ".controls");
-  p.channels.errors = names(need(ch, "errors", cw), cw + ".errors");
+  p.channels.disturbances = string_list(required(ch, "disturbances", cw), cw + ".disturbances");
+  p.channels.controls = string_list(required(ch, "controls", cw), cw + ".controls");
+  p.channels.errors = string_list(required(ch, "errors", cw), cw + ".errors");
   if (j.contains("controller")) p.controller = parse_controller(j["controller"], context + ": controller");
   if (p.controller == ControllerKind::kOutputFeedback) {
-    p.channels.measurements = names(need(ch, "measurements", cw), cw + ".measurements");
+    p.channels.measurements = string_list(required(ch, "measurements", cw), cw + ".measurements");
   } else if (ch.contains("measurements")) {
     throw InputError(fmt::format("{}: a state-feedback problem has no measurements (the controller sees the states)", cw));
   }
-  if (j.contains("x_basis")) p.x_basis = names(j["x_basis"], context + ": x_basis");
-  if (j.contains("y_basis")) p.y_basis = names(j["y_basis"], context + ": y_basis");
+  if (j.contains("x_basis")) p.x_basis = string_list(j["x_basis"], context + ": x_basis");
+  if (j.contains("y_basis")) p.y_basis = string_list(j["y_basis"], context + ": y_basis");
   if (j.contains("options")) options_from_json(j["options"], &p.options, "options");
   try {
     p.options.x_basis = parse_basis(p.x_basis, p.plant);

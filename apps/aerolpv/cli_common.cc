@@ -28,6 +28,13 @@ void AircraftOptions::add_to(CLI::App* app) {
                 "Apply the CR-2144 Fig. IX-6 cruise drag correction (docs/data.md)");
   app->add_flag("--cm-correction", cm_correction,
                 "Apply the CR-2144 Cm_alpha(Mach) correction to Cm_basic (docs/data.md)");
+  app->add_flag("--cm-mach-slope-correction", cm_mach_slope_correction,
+                "Apply the CR-2144 Cm_M (Mach tuck) correction dCm(M, h) (docs/validation.md, Dynamics)");
+  app->add_flag("--no-aeroelastic", no_aeroelastic, "Complete model: leave out the aeroelastic increments");
+  app->add_flag("--no-load-factor", no_load_factor, "Complete model: leave out the inertia-relief (n_z) terms");
+  app->add_flag("--no-alpha-dot", no_alpha_dot, "Leave out Cm_alphadot (and CL_alphadot, complete model)");
+  app->add_flag("--no-stabilizer-drag", no_stabilizer_drag, "Complete model: leave out dCD/dsigma");
+  app->add_flag("--no-stabilizer-lift", no_stabilizer_lift, "Complete model: leave out CL_sigma");
   app->add_option("--mass-kg", mass_kg, "Aircraft mass, kg (default: data set)");
   app->add_option("--iyy-kg-m2", iyy_kg_m2, "Pitch moment of inertia, kg m^2 (default: data set)");
   app->add_option("--xcg", xcg_mac, "Centre of gravity, fraction of MAC (default: data set)");
@@ -50,6 +57,9 @@ std::shared_ptr<const Aircraft> AircraftOptions::load() const {
   if (drag_correction && !ac.tables.cd_cruise_correction) {
     throw InputError("--drag-correction: this data set has no corrections.cd_cruise table");
   }
+  if (cm_mach_slope_correction && !ac.tables.cm_mach_slope_correction) {
+    throw InputError("--cm-mach-slope-correction: this data set has no corrections.cm_mach_slope table");
+  }
   if (cm_correction && !ac.tables.cm_mach_correction) {
     throw InputError("--cm-correction: this data set has no corrections.cm_mach table");
   }
@@ -61,6 +71,12 @@ AeroOptions AircraftOptions::aero_options() const {
   o.model = parse_aero_model_kind(aero);
   o.cruise_drag_correction = drag_correction;
   o.cm_mach_correction = cm_correction;
+  o.cm_mach_slope_correction = cm_mach_slope_correction;
+  o.aeroelastic_increments = !no_aeroelastic;
+  o.load_factor_terms = !no_load_factor;
+  o.alpha_dot_terms = !no_alpha_dot;
+  o.stabilizer_drag = !no_stabilizer_drag;
+  o.stabilizer_lift = !no_stabilizer_lift;
   if (cm_correction && o.model == AeroModelKind::kReduced) {
     static bool warned = false;
     if (!warned) {

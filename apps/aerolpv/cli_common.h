@@ -30,6 +30,9 @@ struct AircraftOptions {
   std::string aero = "reduced";      ///< reduced | complete
   bool drag_correction = false;
   bool cm_correction = false;
+  bool cm_mach_slope_correction = false;
+  bool no_aeroelastic = false, no_load_factor = false, no_alpha_dot = false;  ///< build-up switches
+  bool no_stabilizer_drag = false, no_stabilizer_lift = false;
   double mass_kg = 0.0;              ///< 0: from the data
   double iyy_kg_m2 = 0.0;            ///< 0: from the data
   double xcg_mac = -1.0;             ///< < 0: from the data
@@ -80,5 +83,6 @@ Command register_linearize(CLI::App& app);
 Command register_compare(CLI::App& app);
 Command register_reproduce(CLI::App& app);
 Command register_export(CLI::App& app);
+Command register_derivatives(CLI::App& app);
 
 }  // namespace aerolpv::cli

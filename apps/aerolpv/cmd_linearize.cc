@@ -1,35 +1,46 @@
-// aerolpv linearize: trim at (alpha, V, h), linearise exactly (AD), report
+// aerolpv linearize: trim in any mode, linearise exactly (AD), report
 // A, B, eigenvalues and the identified modes.
 
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
-#include "aerolpv/core/units.h"
 #include "aerolpv/linear/linearize.h"
+#include "aerolpv/linear/stability_derivatives.h"
 #include "cli_common.h"
+#include "trim_point_options.h"
 
 namespace aerolpv::cli {
 
 Command register_linearize(CLI::App& app) {
   struct Args {
     AircraftOptions aircraft;
-    FlightPointOptions point;
+    TrimPointOptions point;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
-      "linearize", "Trim at (alpha, V, h) and linearise: A (5x5), B (5x3), eigenvalues, modes");
+      "linearize", "Trim (any mode; default: paper at alpha, V, h) and linearise: A (5x5), B (5x3), eigenvalues, modes");
   args->aircraft.add_to(sub);
-  args->point.add_to(sub, true);
+  args->point.add_to(sub, "linearize");
   sub->add_flag("--json", args->json, "Print one JSON object (A, B, states, inputs, eigenvalues, modes)");
   auto run = [args]() {
+    const TrimRequest req = args->point.to_request();
     const auto ac = args->aircraft.load();
-    const LinearModel lin = linearize_at_trim(*ac, args->aircraft.aero_options(),
-                                              args->point.alpha_deg * units::kDegToRad,
-                                              args->point.speed_m_s, args->point.altitude_m);
+    const AeroOptions aero = args->aircraft.aero_options();
+    const LinearModel lin = linearize_at_trim(*ac, aero, req);
     if (args->json) {
-      print_json_line(lin.to_json());
+      nlohmann::json j = lin.to_json();
+      j["flight"] = flight_json(*ac, aero, *lin.trim);
+      // The four-state (alpha, q, V, theta) modes: A without the altitude, as
+      // published data are (eigenvalues equal those of the u, w, q, theta form).
+      const Eigen::Matrix4d a4 = lin.a.topLeftCorner<4, 4>();
+      const FourStateModes m4 = analyze_four_state_modes(a4);
+      nlohmann::json fs = {{"short_period", m4.short_period.to_json()}, {"phugoid", m4.phugoid.to_json()}};
+      fs["short_period"].erase("participation");
+      fs["phugoid"].erase("participation");
+      j["four_state_modes"] = fs;
+      print_json_line(j);
     } else {
       std::cout << lin.FullReport();
     }

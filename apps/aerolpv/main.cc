@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::register_compare(app));
   commands.push_back(cli::register_reproduce(app));
   commands.push_back(cli::register_export(app));
+  commands.push_back(cli::register_derivatives(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -116,12 +116,31 @@ void bind_aircraft(py::module_& m) {
                      "Add the CR-2144 drag fit dCD(CL*, M).")
       .def_readwrite("cm_mach_correction", &AeroOptions::cm_mach_correction,
                      "Add the CR-2144 Cm_alpha(M) fit dCm(alpha_w, M).")
+      .def_readwrite("cm_mach_slope_correction", &AeroOptions::cm_mach_slope_correction,
+                     "Add the CR-2144 Cm_M (Mach tuck) fit dCm(M, h) (default False).")
+      .def_readwrite("aeroelastic_increments", &AeroOptions::aeroelastic_increments,
+                     "Complete model: the flexible-airplane increments dCL_ae, dCLalpha_ae, dCm_ae, "
+                     "dCmalpha_ae (default True).")
+      .def_readwrite("load_factor_terms", &AeroOptions::load_factor_terms,
+                     "Complete model: the inertia-relief terms dCL_nz n_z, dCm_nz n_z (default True).")
+      .def_readwrite("alpha_dot_terms", &AeroOptions::alpha_dot_terms,
+                     "Cm_alphadot (both models) and CL_alphadot (complete) (default True).")
+      .def_readwrite("stabilizer_drag", &AeroOptions::stabilizer_drag,
+                     "Complete model: the stabilizer drag dCD/dsigma sigma (default True).")
+      .def_readwrite("stabilizer_lift", &AeroOptions::stabilizer_lift,
+                     "Complete model: the stabilizer lift K_alpha CL_sigma sigma (default True).")
       .def("to_dict",
            [](const AeroOptions& o) {
              py::dict d;
              d["model"] = std::string(to_string(o.model));
              d["cruise_drag_correction"] = o.cruise_drag_correction;
              d["cm_mach_correction"] = o.cm_mach_correction;
+             d["cm_mach_slope_correction"] = o.cm_mach_slope_correction;
+             d["aeroelastic_increments"] = o.aeroelastic_increments;
+             d["load_factor_terms"] = o.load_factor_terms;
+             d["alpha_dot_terms"] = o.alpha_dot_terms;
+             d["stabilizer_drag"] = o.stabilizer_drag;
+             d["stabilizer_lift"] = o.stabilizer_lift;
              return d;
            },
            "The options as a dict.")

@@ -8,7 +8,10 @@
 
 #include "aerolpv/core/units.h"
 #include "aerolpv/linear/linearize.h"
+#include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/linear/modes.h"
+#include "aerolpv/linear/stability_derivatives.h"
+#include "aerolpv/trim/trim_request.h"
 #include "bind_aircraft.h"
 
 namespace aerolpv::python {
@@ -21,6 +24,31 @@ py::tuple name_tuple(const auto& arr) {
   py::tuple t(arr.size());
   for (std::size_t i = 0; i < arr.size(); ++i) t[i] = py::str(std::string(arr[i]));
   return t;
+}
+
+/// A TrimRequest from the keyword arguments shared by linearize_at_trim and
+/// stability_derivatives (degrees at this boundary; speed_m_s or mach).
+TrimRequest make_request(const std::string& mode, std::optional<double> alpha_deg, std::optional<double> speed_m_s,
+                         std::optional<double> mach, double altitude_m, double gamma_deg,
+                         const std::string& fixed, double fixed_value_deg) {
+  TrimRequest req;
+  req.mode = parse_trim_mode(mode);
+  if (req.mode == TrimMode::kPullUp) {
+    throw InputError(fmt::format("mode '{}' is not allowed here (allowed: paper, conventional, climb)", mode));
+  }
+  if (req.mode == TrimMode::kPaper) {
+    if (!alpha_deg) throw InputError("trim mode 'paper' needs alpha_deg");
+    req.alpha_rad = finite("alpha_deg", *alpha_deg) * kDegToRad;
+  }
+  if (speed_m_s.has_value() == mach.has_value()) {
+    throw InputError("give exactly one of speed_m_s and mach");
+  }
+  req.altitude_m = finite("altitude_m", altitude_m);
+  req.speed_m_s = speed_m_s ? *speed_m_s : finite("mach", *mach) * isa(req.altitude_m).speed_of_sound_m_s;
+  req.gamma_rad = finite("gamma_deg", gamma_deg) * kDegToRad;
+  req.fixed = parse_fixed_effector(fixed);
+  req.fixed_value_rad = finite("fixed_value_deg", fixed_value_deg) * kDegToRad;
+  return req;
 }
 
 }  // namespace
@@ -135,17 +163,51 @@ void bind_linear(py::module_& m) {
 
   m.def(
       "linearize_at_trim",
-      [](const AircraftHandle& a, double alpha_deg, double speed_m_s, double altitude_m,
-         py::handle aero, std::optional<TrimOptions> options) {
+      [](const AircraftHandle& a, std::optional<double> alpha_deg, std::optional<double> speed_m_s,
+         double altitude_m, py::handle aero, std::optional<TrimOptions> options, const std::string& mode,
+         std::optional<double> mach, double gamma_deg, const std::string& fixed, double fixed_value_deg) {
         TrimOptions o = options.value_or(TrimOptions{});
         o.Validate();
-        return linearize_at_trim(a.get(), to_aero(aero), finite("alpha_deg", alpha_deg) * kDegToRad,
-                                 speed_m_s, altitude_m, o);
+        const TrimRequest req =
+            make_request(mode, alpha_deg, speed_m_s, mach, altitude_m, gamma_deg, fixed, fixed_value_deg);
+        return linearize_at_trim(a.get(), to_aero(aero), req, o);
       },
-      py::arg("aircraft"), py::arg("alpha_deg"), py::arg("speed_m_s"), py::arg("altitude_m"),
+      py::arg("aircraft"), py::arg("alpha_deg") = py::none(), py::arg("speed_m_s") = py::none(),
+      py::arg("altitude_m") = 7000.0, py::arg("aero") = "reduced", py::arg("options") = py::none(),
+      py::arg("mode") = "paper", py::arg("mach") = py::none(), py::arg("gamma_deg") = 0.0,
+      py::arg("fixed") = "elevator", py::arg("fixed_value_deg") = 0.0,
+      "Trims and linearises there. mode 'paper' (default; alpha_deg given), 'conventional' or\n"
+      "'climb' (gamma_deg; fixed / fixed_value_deg the effector held). Give speed_m_s or mach.\n"
+      "A failed trim is not raised: `.trim` says what happened and xdot0 is the residual.");
+
+  m.def(
+      "stability_derivatives",
+      [](const AircraftHandle& a, const std::string& mode, std::optional<double> alpha_deg,
+         std::optional<double> speed_m_s, std::optional<double> mach, double altitude_m, double gamma_deg,
+         const std::string& fixed, double fixed_value_deg, py::handle aero, std::optional<TrimOptions> options) {
+        TrimOptions o = options.value_or(TrimOptions{});
+        o.Validate();
+        const TrimRequest req =
+            make_request(mode, alpha_deg, speed_m_s, mach, altitude_m, gamma_deg, fixed, fixed_value_deg);
+        return json_to_dict(stability_derivatives_at_trim(a.get(), to_aero(aero), req, o).to_json());
+      },
+      py::arg("aircraft"), py::arg("mode") = "paper", py::arg("alpha_deg") = py::none(),
+      py::arg("speed_m_s") = py::none(), py::arg("mach") = py::none(), py::arg("altitude_m") = 7000.0,
+      py::arg("gamma_deg") = 0.0, py::arg("fixed") = "elevator", py::arg("fixed_value_deg") = 0.0,
       py::arg("aero") = "reduced", py::arg("options") = py::none(),
-      "Trims in paper mode at (alpha_deg, speed_m_s, altitude_m) and linearises there. A\n"
-      "failed trim is not raised: `.trim` says what happened and xdot0 is the residual.");
+      "Trims (mode 'paper', 'conventional' or 'climb'; speed_m_s or mach) and returns the\n"
+      "stability and control derivatives as a dict (linear/stability_derivatives.h; the same\n"
+      "JSON as `aerolpv derivatives --json`): 'nondimensional' CL, CD, Cm (stability axes, per\n"
+      "rad), 'dimensional' body and stability Xu ... Mq (SI), 'four_state' A, B and modes,\n"
+      "'point', 'trim'. Build-up terms are switched off through an AeroOptions.");
+
+  m.def(
+      "stability_derivatives_at",
+      [](const AircraftHandle& a, py::handle x, py::handle u, py::handle aero) {
+        return json_to_dict(stability_derivatives(a.get(), to_aero(aero), to_state(x, "x"), to_input(u, "u")).to_json());
+      },
+      py::arg("aircraft"), py::arg("x"), py::arg("u"), py::arg("aero") = "reduced",
+      "The derivatives dict of stability_derivatives at a given (x, u) (SI vectors, q = 0).");
 }
 
 }  // namespace aerolpv::python

@@ -195,6 +195,9 @@ Aircraft load_aircraft(const fs::path& dir) {
     if (c.contains("cm_mach")) {
       t.cm_mach_correction = t2("cm_mach", "alpha_w_deg", "mach", "corrections");
     }
+    if (c.contains("cm_mach_slope")) {
+      t.cm_mach_slope_correction = t2("cm_mach_slope", "mach", "alt_ft", "corrections");
+    }
   }
   return ac;
 }

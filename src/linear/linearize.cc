@@ -114,4 +114,12 @@ LinearModel linearize_at_trim(const Aircraft& ac, const AeroOptions& aero, doubl
   return out;
 }
 
+LinearModel linearize_at_trim(const Aircraft& ac, const AeroOptions& aero, const TrimRequest& request,
+                              const TrimOptions& options) {
+  const TrimResult t = trim(ac, aero, request, options);
+  LinearModel out = linearize(ac, aero, t.state.to_vector(), t.controls.to_vector());
+  out.trim = t;
+  return out;
+}
+
 }  // namespace aerolpv

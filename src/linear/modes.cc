@@ -29,8 +29,11 @@ bool is_real(const Complex& l) { return std::abs(l.imag()) <= 1e-12 * std::max(1
 double short_period_score(const StateVectord& p) { return p(S::kAlpha) + p(S::kPitchRate); }
 double phugoid_score(const StateVectord& p) { return p(S::kSpeed) + p(S::kPitch); }
 
-/// Fills the characteristics of `mode` from its eigenvalues (file comment of modes.h).
-void characterise(ModeInfo& mode) {
+std::string format_eigenvalue(const Complex& l);
+
+}  // namespace
+
+void characterise_mode(ModeInfo& mode) {
   mode.found = true;
   if (mode.eigenvalues.size() == 1) {
     const double l = mode.eigenvalues[0].real();
@@ -62,6 +65,8 @@ void characterise(ModeInfo& mode) {
   const double fastest_growth = std::max(a, b);
   if (fastest_growth > 0.0) mode.time_to_double_s = kLn2 / fastest_growth;
 }
+
+namespace {
 
 std::string format_eigenvalue(const Complex& l) {
   if (is_real(l)) return fmt::format("{:.6g}", l.real());
@@ -243,7 +248,7 @@ ModalAnalysis analyze_modes(const StateMatrix& a) {
       mode.participation += out.participation.col(k);
     }
     mode.participation /= static_cast<double>(idx.size());
-    characterise(mode);
+    characterise_mode(mode);
   };
   fill(out.height, {height});
   fill(out.short_period, {best_sp[0], best_sp[1]});

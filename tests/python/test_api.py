@@ -264,3 +264,21 @@ def test_bundled_data_fallback(monkeypatch):
     monkeypatch.setattr(aerolpv, "_BUNDLED_DATA_DIR", Path("/nonexistent"))
     with pytest.raises(aerolpv.DataError, match="simulated"):
         aerolpv.load_b747()
+
+
+def test_stability_derivatives_dict_and_switches(aircraft):
+    d = aerolpv.stability_derivatives(aircraft, mode="conventional", mach=0.65, altitude_m=6096.0,
+                                      aero="complete")
+    assert d["point"]["mach"] == pytest.approx(0.65)
+    assert d["nondimensional"]["Cm"]["alpha"] < 0.0
+    assert set(d["dimensional"]["body"]) >= {"Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq"}
+    assert d["four_state"]["short_period"]["oscillatory"]
+    opts = aerolpv.AeroOptions("complete")
+    opts.load_factor_terms = False
+    assert opts.to_dict()["load_factor_terms"] is False
+    lin = aerolpv.linearize_at_trim(aircraft, mode="conventional", mach=0.65, altitude_m=6096.0, aero="complete")
+    assert lin.trim.mode == "conventional"
+    with pytest.raises(aerolpv.InputError):
+        aerolpv.stability_derivatives(aircraft, mode="pull-up", speed_m_s=203.0, altitude_m=7000.0)
+    with pytest.raises(aerolpv.InputError):
+        aerolpv.stability_derivatives(aircraft, alpha_deg=2.29, speed_m_s=203.0, mach=0.6)

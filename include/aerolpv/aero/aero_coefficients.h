@@ -84,29 +84,43 @@ AeroTerms<T> aero_terms(const Aircraft& ac, const AeroOptions& opt, const AeroCo
   if (opt.cm_mach_correction && tb.cm_mach_correction) {
     cm_basic += (*tb.cm_mach_correction)(alpha_w_deg, m, counter);
   }
+  if (opt.cm_mach_slope_correction && tb.cm_mach_slope_correction) {
+    cm_basic += (*tb.cm_mach_slope_correction)(m, alt_ft, counter);
+  }
   const T cm_q = tb.cm_q(m, alt_ft, counter);
   const T cm_stabilizer = tb.cm_stabilizer(alt_ft, m, counter);
   const T cm_elevator =
       tb.cm_elevator_inboard(alt_ft, m, counter) + tb.cm_elevator_outboard(alt_ft, m, counter);
   T cm_static = cm_basic + cm_q * qhat + k_alpha * cm_stabilizer * stabilizer_deg +
                 k_alpha * cm_elevator * elevator_deg;
-  const T dcm_dalphadot = tb.cm_alphadot(m, alt_ft, counter) *
-                          tb.cm_alphadot_cg_factor(xcg_pct, counter) * half_chord_over_v;
+  T dcm_dalphadot = tb.cm_alphadot(m, alt_ft, counter) *
+                    tb.cm_alphadot_cg_factor(xcg_pct, counter) * half_chord_over_v;
+  if (!opt.alpha_dot_terms) dcm_dalphadot = make_constant<T>(0.0) * m;
 
   T dcl_dalphadot = make_constant<T>(0.0) * m;
   T dcl_dnz = make_constant<T>(0.0) * m;
   T dcm_dnz = make_constant<T>(0.0) * m;
   if (opt.model == AeroModelKind::kComplete) {
     // Aeroelastic increments, stabilizer lift, alphadot lift, inertia relief.
-    const T cl_stab = k_alpha * tb.cl_stabilizer(m, alt_ft, counter) * stabilizer_deg;
+    // Each term can be switched off (AeroOptions); with all on, this is the
+    // published build-up, evaluated in the same order as before the switches.
+    const T cl_stab = opt.stabilizer_lift
+                          ? T(k_alpha * tb.cl_stabilizer(m, alt_ft, counter) * stabilizer_deg)
+                          : T(make_constant<T>(0.0) * m);
     cl_controls += cl_stab;
-    cl_static += tb.cl_aeroelastic(m, alt_ft, counter) +
-                 tb.cl_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg + cl_stab;
-    cm_static += tb.cm_aeroelastic(m, alt_ft, counter) +
-                 tb.cm_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg;
-    dcl_dalphadot = tb.cl_alphadot(m, counter) * half_chord_over_v;
-    dcl_dnz = tb.cl_nz(m, alt_ft, counter);
-    dcm_dnz = tb.cm_nz(alt_ft, m, counter);
+    if (opt.aeroelastic_increments) {
+      cl_static += tb.cl_aeroelastic(m, alt_ft, counter) +
+                   tb.cl_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg + cl_stab;
+      cm_static += tb.cm_aeroelastic(m, alt_ft, counter) +
+                   tb.cm_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg;
+    } else {
+      cl_static += cl_stab;
+    }
+    if (opt.alpha_dot_terms) dcl_dalphadot = tb.cl_alphadot(m, counter) * half_chord_over_v;
+    if (opt.load_factor_terms) {
+      dcl_dnz = tb.cl_nz(m, alt_ft, counter);
+      dcm_dnz = tb.cm_nz(alt_ft, m, counter);
+    }
   }
   return {cl_static, cl_controls, dcl_dalphadot, dcl_dnz, cm_static, dcm_dalphadot, dcm_dnz};
 }
@@ -123,7 +137,7 @@ T drag_coefficient(const Aircraft& ac, const AeroOptions& opt, const T& cl_star,
   if (opt.cruise_drag_correction && tb.cd_cruise_correction) {
     cd += (*tb.cd_cruise_correction)(cl_star, mach, counter);
   }
-  if (opt.model == AeroModelKind::kComplete) {
+  if (opt.model == AeroModelKind::kComplete && opt.stabilizer_drag) {
     const T alpha_w_deg = (alpha_rad + ac.params.alpha_w_offset_rad) * kRadToDeg;
     cd += tb.cd_stabilizer(alpha_w_deg, make_constant<T>(0.0), counter) * (stabilizer_rad * kRadToDeg);
   }

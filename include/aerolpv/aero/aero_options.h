@@ -24,6 +24,25 @@ struct AeroOptions {
   /// airplane, so it belongs with the complete model; with the reduced model it
   /// makes Cm_alpha worse (docs/data.md, section 3).
   bool cm_mach_correction = false;
+  /// Add the CR-2144 Cm_M fit dCm(M, h) (Mach tuck; tools/fit_cm_mach_slope.py,
+  /// docs/validation.md "Dynamics"). Fitted to the complete model with both
+  /// corrections above and load_factor_terms off.
+  bool cm_mach_slope_correction = false;
+
+  /// Build-up terms that can be switched off one at a time, to see what each
+  /// contributes (e.g. in `aerolpv derivatives`). All on by default; the first
+  /// three and stabilizer_drag only exist in the complete model.
+  bool aeroelastic_increments = true;  ///< complete: dCL_ae, dCLalpha_ae, dCm_ae, dCmalpha_ae
+  bool load_factor_terms = true;       ///< complete: inertia relief dCL_nz n_z and dCm_nz n_z
+  bool alpha_dot_terms = true;         ///< both: Cm_alphadot; complete: CL_alphadot
+  bool stabilizer_drag = true;         ///< complete: dCD/dsigma sigma
+  bool stabilizer_lift = true;         ///< complete: K_alpha CL_sigma sigma
+
+  /// True when every build-up term is on (the model as published).
+  bool all_terms_on() const {
+    return aeroelastic_increments && load_factor_terms && alpha_dot_terms && stabilizer_drag &&
+           stabilizer_lift;
+  }
 };
 
 /// "reduced" or "complete".

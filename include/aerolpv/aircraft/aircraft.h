@@ -77,6 +77,7 @@ struct AeroTables {
   // Optional corrections fitted to CR-2144 (see docs/data.md).
   std::optional<Table2D> cd_cruise_correction;  ///< dCD(CL_star, mach)
   std::optional<Table2D> cm_mach_correction;    ///< dCm(alpha_w_deg, mach)
+  std::optional<Table2D> cm_mach_slope_correction;  ///< dCm(mach, alt_ft): CR-2144 Cm_M (issue 14)
 };
 
 /// One aircraft: constants, limits and tables. Immutable after loading.

@@ -40,6 +40,7 @@
 #include "aerolpv/linear/modes.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/trim/trim.h"
+#include "aerolpv/trim/trim_request.h"
 
 namespace aerolpv {
 
@@ -97,6 +98,12 @@ LinearModel linearize(const Aircraft& ac, const AeroOptions& aero, const StateVe
 /// @throws InputError if `(alpha, V, h)` is outside the model's range (trim.h).
 LinearModel linearize_at_trim(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
                               double speed_m_s, double altitude_m,
+                              const TrimOptions& options = {});
+
+/// Trims with `request` (any mode, trim/trim_request.h) and linearises there;
+/// a failed trim is reported in `trim`, as above.
+/// @throws InputError for invalid trim arguments.
+LinearModel linearize_at_trim(const Aircraft& ac, const AeroOptions& aero, const TrimRequest& request,
                               const TrimOptions& options = {});
 
 }  // namespace aerolpv

@@ -124,6 +124,10 @@ struct ModalAnalysis {
   nlohmann::json to_json() const;
 };
 
+/// Fills `found`, `oscillatory`, omega_n, zeta, period and the times of
+/// `mode` from its one or two `eigenvalues` (file comment).
+void characterise_mode(ModeInfo& mode);
+
 /// Eigenvalues, participation factors and the identified modes of `a`.
 /// @throws InputError if `a` has a non-finite entry.
 ModalAnalysis analyze_modes(const StateMatrix& a);

@@ -90,6 +90,18 @@ LiftSolution<T> solve_lift(const AircraftParams& p, const AeroTerms<T>& at, cons
   return {cl, big_p - big_q * cl, qs * cl / (m * g)};
 }
 
+/// Pitching-moment coefficient about the cg (no thrust) from the aero terms,
+/// the lift and drag, alpha' and n_z: the bracket of eq. (22),
+/// `Cm_0.25 + CN (x_cg - x_ref)` with `CN = CL cos a + CD sin a`.
+template <class T>
+T moment_coefficient_about_cg(const AircraftParams& p, const AeroTerms<T>& at, const T& cl, const T& cd,
+                              const T& sin_alpha, const T& cos_alpha, const T& alpha_dot_rad_s,
+                              const T& load_factor) {
+  const T cn = cl * cos_alpha + cd * sin_alpha;
+  const T cm_ref = at.cm_static + at.dcm_dalphadot * alpha_dot_rad_s + at.dcm_dnz * load_factor;
+  return cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
+}
+
 /// What the drag model is given: the flight condition and the quantities the
 /// equations of motion have computed before the drag.
 template <class T>
@@ -163,9 +175,8 @@ StateVector<T> longitudinal_derivatives_with(const Aircraft& ac, const AeroOptio
   const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * att.sin_theta;
   const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * att.cos_theta;
 
-  const T cn = cl * ca + cd * sa;
-  const T cm_ref = at.cm_static + at.dcm_dalphadot * lift.alpha_dot_rad_s + at.dcm_dnz * lift.load_factor;
-  const T cm_aero = cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
+  const T cm_aero =
+      moment_coefficient_about_cg(p, at, cl, cd, sa, ca, lift.alpha_dot_rad_s, lift.load_factor);
   const T my = qs * p.mean_chord_m * cm_aero + thrust_total * p.thrust_arm_m;
 
   StateVector<T> xdot;

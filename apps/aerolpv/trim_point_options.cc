@@ -1,0 +1,72 @@
+#include "trim_point_options.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/core/json_number.h"
+#include "aerolpv/core/validate.h"
+#include "aerolpv/model/longitudinal_dynamics.h"
+
+namespace aerolpv::cli {
+
+void TrimPointOptions::add_to(CLI::App* app, const std::string& command) {
+  command_ = command;
+  std::string modes_help = "Trim mode:";
+  for (const TrimModeInfo& m : trim_mode_infos()) {
+    modes_help += "\n  " + std::string(m.name) + ": " + std::string(m.summary);
+  }
+  app->add_option("--mode", mode, modes_help)->capture_default_str();
+  alpha_ = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper mode)");
+  speed_ = app->add_option("--speed", speed_m_s, "True airspeed, m/s (or --mach)");
+  mach_ = app->add_option("--mach", mach, "Mach number, ISA speed of sound at --altitude (instead of --speed)");
+  app->add_option("--altitude", altitude_m, "Altitude, m")->required();
+  app->add_option("--gamma", gamma_deg, "Flight-path angle, deg (conventional, climb, pull-up)");
+  app->add_option("--load-factor", load_factor, "Normal load factor n, g (pull-up)");
+  rate_ = app->add_option("--pitch-rate", pitch_rate_deg_s, "Pitch rate, deg/s (pull-up; instead of --load-factor)");
+  app->add_option("--fixed", fixed, "Pitch effector held fixed in alpha-free modes: elevator or stabilizer")
+      ->check(CLI::IsMember({"elevator", "stabilizer"}));
+  app->add_option("--fixed-value", fixed_deg, "Value of the fixed effector, deg");
+}
+
+TrimRequest TrimPointOptions::to_request() const {
+  using units::kDegToRad;
+  TrimRequest req;
+  req.mode = parse_trim_mode(mode);
+  if (req.mode == TrimMode::kPaper && alpha_->count() == 0) {
+    throw InputError(fmt::format("{} --mode paper needs --alpha (deg)", command_));
+  }
+  const bool has_speed = speed_->count() > 0, has_mach = mach_->count() > 0;
+  if (has_speed == has_mach) {
+    throw InputError(fmt::format("{} needs exactly one of --speed (m/s) and --mach", command_));
+  }
+  req.altitude_m = altitude_m;
+  if (has_mach) {
+    require_finite("--mach", mach);
+    require_positive("--mach", mach, "");
+    require_finite("--altitude", altitude_m);
+    require_in_range("--altitude", altitude_m, -1000.0, 32000.0, "m");
+    req.speed_m_s = mach * isa(altitude_m).speed_of_sound_m_s;
+  } else {
+    req.speed_m_s = speed_m_s;
+  }
+  req.alpha_rad = alpha_deg * kDegToRad;
+  req.gamma_rad = gamma_deg * kDegToRad;
+  req.load_factor = load_factor;
+  if (rate_->count() > 0) req.pitch_rate_rad_s = pitch_rate_deg_s * kDegToRad;
+  req.fixed = parse_fixed_effector(fixed);
+  req.fixed_value_rad = fixed_deg * kDegToRad;
+  return req;
+}
+
+nlohmann::json flight_json(const Aircraft& ac, const AeroOptions& aero, const TrimResult& t) {
+  FlightQuantities<double> fq;
+  longitudinal_derivatives<double>(ac, aero, t.state.to_vector(), t.controls.to_vector(), nullptr, &fq);
+  return {{"mach", json_number(fq.mach)},          {"dynamic_pressure_pa", json_number(fq.dynamic_pressure_pa)},
+          {"CL", json_number(fq.cl)},              {"CD", json_number(fq.cd)},
+          {"Cm", json_number(fq.cm)},              {"load_factor", json_number(fq.load_factor)}};
+}
+
+}  // namespace aerolpv::cli

@@ -1,0 +1,48 @@
+/// @file
+/// The command-line options that say where to trim (any trim mode, speed or
+/// Mach), shared by `trim`, `linearize` and `derivatives`.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+#include "aerolpv/trim/trim_request.h"
+
+namespace aerolpv::cli {
+
+/// `--mode --alpha --speed | --mach --altitude --gamma --load-factor
+/// --pitch-rate --fixed --fixed-value`, in user units (deg, m/s, m).
+struct TrimPointOptions {
+  std::string mode = "paper";
+  double alpha_deg = 2.29;
+  double speed_m_s = 203.0;
+  double mach = 0.0;
+  double altitude_m = 7000.0;
+  double gamma_deg = 0.0;
+  double load_factor = 1.0;
+  double pitch_rate_deg_s = 0.0;
+  std::string fixed = "elevator";
+  double fixed_deg = 0.0;
+
+  /// Adds the options to `app`; `command` names the command in error messages.
+  void add_to(CLI::App* app, const std::string& command);
+  /// The request in SI. @throws InputError (paper mode without --alpha,
+  /// neither or both of --speed and --mach, invalid values).
+  TrimRequest to_request() const;
+
+ private:
+  std::string command_;
+  CLI::Option* alpha_ = nullptr;
+  CLI::Option* speed_ = nullptr;
+  CLI::Option* mach_ = nullptr;
+  CLI::Option* rate_ = nullptr;
+};
+
+/// `{"mach", "dynamic_pressure_pa", "CL", "CD", "Cm", "load_factor"}` of the
+/// model at a trim (Cm about the cg, without thrust), for the `trim` and
+/// `linearize` JSON.
+nlohmann::json flight_json(const Aircraft& ac, const AeroOptions& aero, const TrimResult& t);
+
+}  // namespace aerolpv::cli

@@ -1,0 +1,91 @@
+// `aerolpv derivatives` and the trim-point options shared with trim and
+// linearize (--mode in linearize, --mach), run as a user would.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / ("aerolpv_deriv_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(AEROLPV_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+TEST(DerivativesCli, JsonHasTheDocumentedFields) {
+  const CliRun r = run("derivatives --aero complete --mode conventional --mach 0.65 --altitude 6096 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* c : {"CL", "CD", "Cm"}) {
+    for (const char* k : {"value", "alpha", "mach", "u_hat", "q_hat", "alpha_dot_hat", "elevator", "stabilizer"}) {
+      EXPECT_TRUE(j["nondimensional"][c][k].is_number()) << c << "." << k;
+    }
+  }
+  for (const char* axes : {"body", "stability"}) {
+    for (const char* k : {"Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq", "M_elevator",
+                          "M_stabilizer", "X_thrust"}) {
+      EXPECT_TRUE(j["dimensional"][axes][k].is_number()) << axes << "." << k;
+    }
+  }
+  EXPECT_NEAR(j["point"]["mach"].get<double>(), 0.65, 1e-9);
+  EXPECT_TRUE(j["four_state"]["short_period"]["oscillatory"].get<bool>());
+  EXPECT_TRUE(j["trim"]["converged"].get<bool>());
+  EXPECT_LT(j["nondimensional"]["Cm"]["alpha"].get<double>(), 0.0);
+}
+
+TEST(DerivativesCli, BadInputIsOneLineAndExitTwo) {
+  for (const std::string args : {"derivatives --mode pull-up --speed 203 --altitude 7000 --load-factor 1.3",
+                                 "derivatives --alpha 2.29 --speed 203 --mach 0.6 --altitude 7000",
+                                 "derivatives --mode conventional --altitude 7000",
+                                 "derivatives --speed 203 --altitude 7000"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
+}
+
+TEST(DerivativesCli, LinearizeAcceptsEveryStraightTrimModeAndMach) {
+  const CliRun r = run("linearize --mode conventional --mach 0.8 --altitude 6096 --aero complete --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trim"]["mode"], "conventional");
+  EXPECT_NEAR(j["flight"]["mach"].get<double>(), 0.8, 1e-9);
+  for (const char* k : {"dynamic_pressure_pa", "CL", "CD", "Cm", "load_factor"}) {
+    EXPECT_TRUE(j["flight"][k].is_number()) << k;
+  }
+  EXPECT_TRUE(j["four_state_modes"]["short_period"]["natural_frequency_rad_s"].is_number());
+  // The paper's call is unchanged.
+  const CliRun p = run("linearize --alpha 2.29 --speed 203 --altitude 7000 --json");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(nlohmann::json::parse(p.out)["trim"]["mode"], "paper");
+}
+
+}  // namespace

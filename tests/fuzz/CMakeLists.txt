@@ -3,11 +3,14 @@
 #
 #   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DAEROLPV_FUZZ=ON -DAEROLPV_SANITIZE=ON
 #
-# The parser sources are compiled a second time, into a small library with
-# coverage instrumentation (-fsanitize=fuzzer-no-link), so that the main
-# library and the tests stay uninstrumented. AddressSanitizer and
-# UndefinedBehaviorSanitizer come from AEROLPV_SANITIZE or, without it, are
-# added here. Each target fuzz_<name> has a seed corpus in corpus/<name>/.
+# Only the parser sources carry coverage instrumentation
+# (-fsanitize=fuzzer-no-link), so the rest of the library and the tests stay
+# uninstrumented. With AEROLPV_SANITIZE (scripts/test_sanitizers.sh) the
+# library itself is already sanitized: the parser sources get the flag as a
+# source property of the library target and every target links the library,
+# so nothing is compiled twice. Without it, the parser sources are compiled a
+# second time, into small sanitized and instrumented libraries. Each target
+# fuzz_<name> has a seed corpus in corpus/<name>/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "AEROLPV_FUZZ=ON needs clang (libFuzzer); configure with CXX=clang++")
 endif()
@@ -29,40 +32,51 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/trim/grid_range.cc AND
   set(AEROLPV_FUZZ_HAVE_RANGE ON)
 endif()
 
-add_library(aerolpv_fuzz_parsers STATIC ${AEROLPV_FUZZ_PARSER_SOURCES})
-target_include_directories(aerolpv_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(aerolpv_fuzz_parsers PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN} -g
-  PRIVATE -fsanitize=fuzzer-no-link)
-target_link_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN})
-target_compile_definitions(aerolpv_fuzz_parsers PRIVATE
-  AEROLPV_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  AEROLPV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/data")
-
 set(AEROLPV_FUZZ_TARGETS table1d_csv table2d_csv aircraft_json signal_csv input_specs)
 if(AEROLPV_FUZZ_HAVE_RANGE)
   list(APPEND AEROLPV_FUZZ_TARGETS grid_range)
 endif()
-
 # The readers of LPV exports (JSON and .mat) sit in files that also build
-# exports from the models, so their targets link the whole library after an
-# instrumented copy of the two io files (the linker takes those symbols
-# from the first archive that has them).
-add_library(aerolpv_fuzz_export STATIC
-  ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc)
-target_include_directories(aerolpv_fuzz_export PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(aerolpv_fuzz_export PUBLIC aerolpv_fuzz_parsers aerolpv PkgConfig::MATIO)
-target_compile_options(aerolpv_fuzz_export PRIVATE -fsanitize=fuzzer-no-link)
+# exports from the models; their targets need the whole library.
 list(APPEND AEROLPV_FUZZ_TARGETS lpv_export_json lpv_mat)
-set(AEROLPV_FUZZ_LINK_lpv_export_json aerolpv_fuzz_export)
-set(AEROLPV_FUZZ_LINK_lpv_mat aerolpv_fuzz_export)
+set(AEROLPV_FUZZ_EXPORT_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc)
+
+if(AEROLPV_SANITIZE)
+  # The sanitized library's own objects: the parser and export-reader
+  # sources get the coverage instrumentation there (a source property also
+  # keeps them out of unity batches), and every target links the library.
+  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES}
+    TARGET_DIRECTORY aerolpv APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv)
+else()
+  add_library(aerolpv_fuzz_parsers STATIC ${AEROLPV_FUZZ_PARSER_SOURCES})
+  target_include_directories(aerolpv_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(aerolpv_fuzz_parsers PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+  target_compile_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN} -g
+    PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(aerolpv_fuzz_parsers PUBLIC ${AEROLPV_FUZZ_SAN})
+  target_compile_definitions(aerolpv_fuzz_parsers PRIVATE
+    AEROLPV_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    AEROLPV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/data")
+  # The export readers: an instrumented copy of the two io files before the
+  # whole library (the linker takes those symbols from the first archive
+  # that has them).
+  add_library(aerolpv_fuzz_export STATIC ${AEROLPV_FUZZ_EXPORT_SOURCES})
+  target_include_directories(aerolpv_fuzz_export PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(aerolpv_fuzz_export PUBLIC aerolpv_fuzz_parsers aerolpv PkgConfig::MATIO)
+  target_compile_options(aerolpv_fuzz_export PRIVATE -fsanitize=fuzzer-no-link)
+  set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv_fuzz_parsers)
+  set(AEROLPV_FUZZ_LINK_lpv_export_json aerolpv_fuzz_export)
+  set(AEROLPV_FUZZ_LINK_lpv_mat aerolpv_fuzz_export)
+endif()
 
 foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)
   add_executable(fuzz_${name} fuzz_${name}.cc)
   if(DEFINED AEROLPV_FUZZ_LINK_${name})
     target_link_libraries(fuzz_${name} PRIVATE ${AEROLPV_FUZZ_LINK_${name}})
   else()
-    target_link_libraries(fuzz_${name} PRIVATE aerolpv_fuzz_parsers)
+    target_link_libraries(fuzz_${name} PRIVATE ${AEROLPV_FUZZ_LINK_DEFAULT})
   endif()
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

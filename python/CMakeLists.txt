@@ -24,6 +24,10 @@ set_target_properties(aerolpv_python PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(aerolpv_python PRIVATE aerolpv::aerolpv)
 target_compile_options(aerolpv_python PRIVATE ${AEROLPV_WARNINGS})
+# pybind11 (with its Eigen, NumPy and STL casters) is the heaviest header here.
+aerolpv_precompile(aerolpv_python <complex> <filesystem> <fstream> <functional> <map>
+  <pybind11/pybind11.h> <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/stl.h>
+  <pybind11/functional.h> <pybind11/complex.h>)
 
 # The pure-Python files, copied next to the module whenever they change.
 file(GLOB AEROLPV_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerolpv/*.py)

@@ -20,6 +20,8 @@ option(AEROLPV_BUILD_PYTHON "Build the Python package" ON)
 option(AEROLPV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AEROLPV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(AEROLPV_PCH "Precompile the heavy third-party headers of each target (faster builds)" ON)
+option(AEROLPV_UNITY_BUILD "Compile the sources of each target in batches (unity build; faster full builds)" ON)
+set(AEROLPV_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch (AEROLPV_UNITY_BUILD)")
 
 include(GNUInstallDirs)
 
@@ -59,6 +61,20 @@ function(aerolpv_precompile target)
     target_precompile_headers(${target} PRIVATE ${AEROLPV_PCH_COMMON} ${ARGN})
   endif()
 endfunction()
+
+# Unity build: each target's sources are compiled in batches of
+# AEROLPV_UNITY_BATCH_SIZE, one translation unit per batch. The templates
+# that nearly every file instantiates (Eigen's products and kernels,
+# nlohmann/json, fmt, std containers, GoogleTest) are then compiled once per
+# batch instead of once per file: about two thirds of the inline/template code
+# in the objects of a file-by-file build were duplicates (docs/performance.md,
+# "CI time"). Files in a batch share one scope, so names in anonymous
+# namespaces must be unique per target. AEROLPV_UNITY_BUILD=OFF compiles file
+# by file (quicker incremental rebuilds of one file).
+if(AEROLPV_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${AEROLPV_UNITY_BATCH_SIZE})
+endif()
 
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE AEROLPV_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)

@@ -7,6 +7,7 @@
 #include "aerolpv/core/units.h"
 #include "aerolpv/linear/jacobian.h"
 #include "test_utilities/b747.h"
+#include "test_utilities/central_difference.h"
 
 namespace aerolpv {
 namespace {
@@ -28,23 +29,6 @@ InputVectord random_input(std::mt19937& rng) {
   return u;
 }
 
-/// Central difference of f along direction e with step h.
-StateVectord central(const Aircraft& ac, const AeroOptions& o, const StateVectord& x,
-                     const InputVectord& u, int k, double h) {
-  StateVectord xp = x, xm = x;
-  InputVectord up = u, um = u;
-  if (k < kNumStates) {
-    xp(k) += h;
-    xm(k) -= h;
-  } else {
-    up(k - kNumStates) += h;
-    um(k - kNumStates) -= h;
-  }
-  return (longitudinal_derivatives<double>(ac, o, xp, up) -
-          longitudinal_derivatives<double>(ac, o, xm, um)) /
-         (2 * h);
-}
-
 // AD Jacobians against central finite differences at many random points, for
 // both aero models. Points whose stencil crosses a table breakpoint (forward
 // and backward differences disagree) are skipped: the derivative is not
@@ -62,8 +46,8 @@ void check_jacobians(AeroModelKind kind) {
     const ModelJacobians jac = model_jacobians(ac, o, x, u);
     ASSERT_TRUE(jac.xdot.isApprox(longitudinal_derivatives<double>(ac, o, x, u), 1e-14));
     for (int k = 0; k < kNumStates + kNumInputs; ++k) {
-      const StateVectord fd = central(ac, o, x, u, k, steps[k]);
-      const StateVectord fd_half = central(ac, o, x, u, k, steps[k] / 4);
+      const StateVectord fd = test::central_difference(ac, o, x, u, k, steps[k]);
+      const StateVectord fd_half = test::central_difference(ac, o, x, u, k, steps[k] / 4);
       // A kink inside the stencil shows as disagreement between step sizes.
       if (!fd.isApprox(fd_half, 1e-5)) {
         ++skipped;

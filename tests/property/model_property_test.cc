@@ -17,6 +17,7 @@
 #include "aerolpv/trim/trim.h"
 #include "property/property_generators.h"
 #include "test_utilities/b747.h"
+#include "test_utilities/central_difference.h"
 
 namespace aerolpv {
 namespace {
@@ -40,21 +41,6 @@ rc::Gen<std::pair<StateVectord, InputVectord>> envelope_point() {
       },
       uniform(-4, 14), uniform(-5, 5), uniform(0, 1), uniform(-10, 20), uniform(500, 11500),
       uniform(-20, 12), uniform(-11, 2.5), uniform(5000, 190000));
-}
-
-StateVectord central(const Aircraft& ac, const AeroOptions& o, const StateVectord& x,
-                     const InputVectord& u, int k, double h) {
-  StateVectord xp = x, xm = x;
-  InputVectord up = u, um = u;
-  if (k < kNumStates) {
-    xp(k) += h;
-    xm(k) -= h;
-  } else {
-    up(k - kNumStates) += h;
-    um(k - kNumStates) -= h;
-  }
-  return (longitudinal_derivatives<double>(ac, o, xp, up) - longitudinal_derivatives<double>(ac, o, xm, um)) /
-         (2 * h);
 }
 
 /// f(x + s e_k) for a state (k < 5) or input (k >= 5) direction.
@@ -82,7 +68,7 @@ StateVectord one_sided(const Aircraft& ac, const AeroOptions& o, const StateVect
 /// (4 D(h/2) - D(h)) / 3, error O(h^4).
 StateVectord richardson(const Aircraft& ac, const AeroOptions& o, const StateVectord& x, const InputVectord& u,
                         int k, double h) {
-  return (4.0 * central(ac, o, x, u, k, h / 2) - central(ac, o, x, u, k, h)) / 3.0;
+  return (4.0 * test::central_difference(ac, o, x, u, k, h / 2) - test::central_difference(ac, o, x, u, k, h)) / 3.0;
 }
 
 void check_ad_against_fd(AeroModelKind kind) {

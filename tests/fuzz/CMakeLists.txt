@@ -46,8 +46,12 @@ if(AEROLPV_SANITIZE)
   # The sanitized library's own objects: the parser and export-reader
   # sources get the coverage instrumentation there (a source property also
   # keeps them out of unity batches), and every target links the library.
+  # clang refuses a precompiled header built without the flag, so these
+  # six files also skip the library's PCH.
   set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES}
     TARGET_DIRECTORY aerolpv APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES}
+    TARGET_DIRECTORY aerolpv PROPERTY SKIP_PRECOMPILE_HEADERS ON)
   set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv)
 else()
   add_library(aerolpv_fuzz_parsers STATIC ${AEROLPV_FUZZ_PARSER_SOURCES})

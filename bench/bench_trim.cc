@@ -18,7 +18,7 @@ namespace {
 
 using units::kDegToRad;
 
-const Aircraft& aircraft() {
+const Aircraft& trim_bench_aircraft() {
   static const Aircraft ac = load_aircraft(std::filesystem::path(AEROLPV_BENCH_DATA_DIR) / "b747");
   return ac;
 }
@@ -28,7 +28,7 @@ constexpr double kSpeed = 203.0;
 constexpr double kAltitude = 7000.0;
 
 void BM_TrimPaperCold(benchmark::State& state) {
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   for (auto _ : state) {
     TrimResult r = trim_level_flight(ac, AeroOptions{}, kAlpha, kSpeed, kAltitude);
     benchmark::DoNotOptimize(r);
@@ -38,7 +38,7 @@ BENCHMARK(BM_TrimPaperCold);
 
 void BM_TrimPaperWarm(benchmark::State& state) {
   // Warm start from the trim at a neighbouring grid point (0.1 deg, 1 m/s away).
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   TrimOptions opt;
   opt.initial_guess = trim_level_flight(ac, AeroOptions{}, kAlpha - 0.1 * kDegToRad, kSpeed - 1.0, kAltitude).controls;
   for (auto _ : state) {
@@ -49,7 +49,7 @@ void BM_TrimPaperWarm(benchmark::State& state) {
 BENCHMARK(BM_TrimPaperWarm);
 
 void BM_TrimConventionalCold(benchmark::State& state) {
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   for (auto _ : state) {
     TrimResult r = trim_conventional(ac, AeroOptions{}, kSpeed, kAltitude, 0.0, FixedEffector::kElevator, 0.0);
     benchmark::DoNotOptimize(r);
@@ -58,7 +58,7 @@ void BM_TrimConventionalCold(benchmark::State& state) {
 BENCHMARK(BM_TrimConventionalCold);
 
 void BM_TrimConventionalWarm(benchmark::State& state) {
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   const TrimResult prev = trim_conventional(ac, AeroOptions{}, kSpeed - 1.0, kAltitude, 0.0, FixedEffector::kElevator, 0.0);
   TrimOptions opt;
   opt.initial_alpha_rad = prev.state.alpha_rad;
@@ -71,7 +71,7 @@ void BM_TrimConventionalWarm(benchmark::State& state) {
 BENCHMARK(BM_TrimConventionalWarm);
 
 void BM_TrimFunctionCold(benchmark::State& state) {
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   const Eigen::Vector3d z(kAlpha, kSpeed, kAltitude);
   TrimFunctionValue v;
   for (auto _ : state) {
@@ -83,7 +83,7 @@ BENCHMARK(BM_TrimFunctionCold);
 
 void BM_TrimFunctionWarm(benchmark::State& state) {
   // As in a simulation step: z moved slightly, warm start from the last u_eq.
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   const Eigen::Vector3d z0(kAlpha, kSpeed, kAltitude);
   const Eigen::Vector3d z(kAlpha + 0.001 * kDegToRad, kSpeed + 0.01, kAltitude + 0.1);
   TrimOptions opt;
@@ -97,7 +97,7 @@ void BM_TrimFunctionWarm(benchmark::State& state) {
 BENCHMARK(BM_TrimFunctionWarm);
 
 void BM_TrimMap100x100(benchmark::State& state) {
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   TrimMapOptions mo;
   for (int i = 0; i < 100; ++i) {
     mo.alpha_rad.push_back((-2.0 + 14.0 * i / 99.0) * kDegToRad);
@@ -119,7 +119,7 @@ BENCHMARK(BM_TrimMap100x100)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()-
 
 void BM_TrimMapDefaultGrid(benchmark::State& state) {
   // The CLI default: alpha -2:12:0.1 deg x speed 120:300:1 m/s (141 x 181) at 7000 m.
-  const Aircraft& ac = aircraft();
+  const Aircraft& ac = trim_bench_aircraft();
   TrimMapOptions mo;
   for (int i = 0; i <= 140; ++i) mo.alpha_rad.push_back((-2.0 + 0.1 * i) * kDegToRad);
   for (int i = 0; i <= 180; ++i) mo.speed_m_s.push_back(120.0 + i);

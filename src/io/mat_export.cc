@@ -127,7 +127,7 @@ class Writer {
 };
 
 template <class M>
-std::vector<double> flatten(const std::vector<M>& v) {
+std::vector<double> flatten_column_major(const std::vector<M>& v) {
   std::vector<double> out;
   out.reserve(v.size() * static_cast<size_t>(M::SizeAtCompileTime));
   for (const M& m : v) out.insert(out.end(), m.data(), m.data() + m.size());  // column-major
@@ -283,10 +283,10 @@ void write_lpv_mat(const LpvExport& e, const fs::path& path, MatVersion version)
   const size_t na = e.alpha_rad.size(), nv = e.speed_m_s.size(), nh = e.altitude_m.size();
   const size_t nx = kNumStates, nu = kNumInputs;
 
-  w.doubles("A", {nx, nx, na, nv, nh}, flatten(e.a));
-  w.doubles("B", {nx, nu, na, nv, nh}, flatten(e.b));
-  w.doubles("x_eq", {nx, na, nv, nh}, flatten(e.x_eq));
-  w.doubles("u_eq", {nu, na, nv, nh}, flatten(e.u_eq));
+  w.doubles("A", {nx, nx, na, nv, nh}, flatten_column_major(e.a));
+  w.doubles("B", {nx, nu, na, nv, nh}, flatten_column_major(e.b));
+  w.doubles("x_eq", {nx, na, nv, nh}, flatten_column_major(e.x_eq));
+  w.doubles("u_eq", {nu, na, nv, nh}, flatten_column_major(e.u_eq));
   w.logicals("mask", {na, nv, nh}, e.mask);
   std::vector<double> alpha_deg;
   for (double a : e.alpha_rad) alpha_deg.push_back(a * kRadToDeg);

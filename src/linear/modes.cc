@@ -21,8 +21,6 @@ using S = StateIndex;
 using Complex = std::complex<double>;
 constexpr double kLn2 = 0.69314718055994530942;
 
-nlohmann::json num(double v) { return json_number(v); }
-
 /// Relative tolerance below which an imaginary part counts as zero.
 bool is_real(const Complex& l) { return std::abs(l.imag()) <= 1e-12 * std::max(1.0, std::abs(l)); }
 
@@ -108,16 +106,16 @@ nlohmann::json ModeInfo::to_json() const {
   j["found"] = found;
   j["oscillatory"] = oscillatory;
   nlohmann::json ev = nlohmann::json::array();
-  for (const Complex& l : eigenvalues) ev.push_back({{"re", num(l.real())}, {"im", num(l.imag())}});
+  for (const Complex& l : eigenvalues) ev.push_back({{"re", json_number(l.real())}, {"im", json_number(l.imag())}});
   j["eigenvalues"] = ev;
-  j["natural_frequency_rad_s"] = num(natural_frequency_rad_s);
-  j["damping_ratio"] = num(damping_ratio);
-  j["period_s"] = num(period_s);
-  j["time_constant_s"] = num(time_constant_s);
-  j["time_to_half_s"] = num(time_to_half_s);
-  j["time_to_double_s"] = num(time_to_double_s);
+  j["natural_frequency_rad_s"] = json_number(natural_frequency_rad_s);
+  j["damping_ratio"] = json_number(damping_ratio);
+  j["period_s"] = json_number(period_s);
+  j["time_constant_s"] = json_number(time_constant_s);
+  j["time_to_half_s"] = json_number(time_to_half_s);
+  j["time_to_double_s"] = json_number(time_to_double_s);
   nlohmann::json p = nlohmann::json::object();
-  for (int i = 0; i < kNumStates; ++i) p[std::string(kStateNames[static_cast<size_t>(i)])] = num(participation(i));
+  for (int i = 0; i < kNumStates; ++i) p[std::string(kStateNames[static_cast<size_t>(i)])] = json_number(participation(i));
   j["participation"] = p;
   j["note"] = note;
   return j;
@@ -300,12 +298,12 @@ std::string ModalAnalysis::FullReport() const {
 nlohmann::json ModalAnalysis::to_json() const {
   nlohmann::json j;
   nlohmann::json ev = nlohmann::json::array();
-  for (int k = 0; k < kNumStates; ++k) ev.push_back({{"re", num(eigenvalues(k).real())}, {"im", num(eigenvalues(k).imag())}});
+  for (int k = 0; k < kNumStates; ++k) ev.push_back({{"re", json_number(eigenvalues(k).real())}, {"im", json_number(eigenvalues(k).imag())}});
   j["eigenvalues"] = ev;
   nlohmann::json p = nlohmann::json::array();
   for (int i = 0; i < kNumStates; ++i) {
     nlohmann::json row = nlohmann::json::array();
-    for (int k = 0; k < kNumStates; ++k) row.push_back(num(participation(i, k)));
+    for (int k = 0; k < kNumStates; ++k) row.push_back(json_number(participation(i, k)));
     p.push_back(row);
   }
   j["participation"] = p;

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "aerolpv/core/error.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
 #include "aerolpv/model/nonlinear_model.h"
@@ -102,7 +104,7 @@ TEST(QlpvState, PartitionsMatchCentralDifferencesOfTheNonlinearModel) {
     }
     test::FiniteDifferenceJacobian g = fd;
     for (int c : zs) g.j.col(c).setZero();
-    test::expect_jacobians_match(a, b, g, 1e-6, "state transformation " + std::to_string(k));
+    test::expect_jacobians_match(a, b, g, 1e-6, fmt::format("state transformation {}", k));
     // Eq. (7) transformed matrices: the theta row loses dtheta_eq/dalpha times the alpha row.
     EXPECT_LT((m.a22_transformed().row(1) - (m.a22.row(1) - m.a12.row(0))).norm(), 1e-15);
     EXPECT_LT((m.b2_transformed().row(1) - (m.b2.row(1) - m.b1.row(0))).norm(), 1e-15);

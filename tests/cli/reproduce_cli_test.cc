@@ -19,6 +19,9 @@
 #include <nlohmann/json.hpp>
 
 namespace {
+// Its own namespace: tests/cli/cli_test.cc has a different CliRun, run()
+// and scratch_dir(), and the two files can share a unity batch.
+namespace reproduce_cli {
 
 namespace fs = std::filesystem;
 
@@ -210,4 +213,5 @@ TEST(CompareCli, PrintsTheErrorIndexOfEachModel) {
   EXPECT_EQ(run("compare --models nonlinear,state --rate 0").code, 2);
 }
 
+}  // namespace reproduce_cli
 }  // namespace

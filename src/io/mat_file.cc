@@ -13,7 +13,9 @@
 #include "aerolpv/io/atomic_file.h"
 
 namespace aerolpv {
-namespace {
+// Named, not anonymous: the Impl structs below hold these types (an
+// anonymous namespace would give them internal linkage, -Wsubobject-linkage).
+namespace mat_detail {
 
 namespace fs = std::filesystem;
 
@@ -254,7 +256,9 @@ class Reader {
 };
 
 
-}  // namespace
+}  // namespace mat_detail
+
+using namespace mat_detail;
 
 struct MatFileWriter::Impl {
   fs::path target;

@@ -104,7 +104,7 @@ BasisEvaluation evaluate_basis(const std::vector<BasisFunction>& basis, const Ei
 
 namespace {
 
-std::string_view trim(std::string_view t) {
+std::string_view trim_text(std::string_view t) {
   while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
   while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.remove_suffix(1);
   return t;
@@ -121,8 +121,8 @@ BasisFunction parse_factor(std::string_view factor, std::string_view text, const
   std::string_view base = factor;
   int exponent = 1;
   if (const size_t caret = factor.rfind('^'); caret != std::string_view::npos) {
-    base = trim(factor.substr(0, caret));
-    const std::string e(trim(factor.substr(caret + 1)));
+    base = trim_text(factor.substr(0, caret));
+    const std::string e(trim_text(factor.substr(caret + 1)));
     size_t used = 0;
     try {
       exponent = std::stoi(e, &used);
@@ -145,8 +145,8 @@ BasisFunction parse_factor(std::string_view factor, std::string_view text, const
     f = constant_basis(np);
   } else if (const size_t open = base.find('('); open != std::string_view::npos) {
     if (base.back() != ')') throw InputError(fmt::format("basis '{}': '{}' lacks its closing ')'", text, base));
-    const std::string_view fn = trim(base.substr(0, open));
-    const std::string_view arg = trim(base.substr(open + 1, base.size() - open - 2));
+    const std::string_view fn = trim_text(base.substr(0, open));
+    const std::string_view arg = trim_text(base.substr(open + 1, base.size() - open - 2));
     const int i = parameter(arg);
     using Fn = double (*)(double);
     Fn value = nullptr, derivative = nullptr;
@@ -177,13 +177,13 @@ BasisFunction parse_factor(std::string_view factor, std::string_view text, const
 }  // namespace
 
 BasisFunction parse_basis_function(std::string_view text, const GriddedLpvSystem& system) {
-  const std::string_view t = trim(text);
+  const std::string_view t = trim_text(text);
   if (t.empty()) throw InputError("basis: an empty basis function; use '1' for the constant");
   std::optional<BasisFunction> result;
   size_t start = 0;
   while (start <= t.size()) {
     const size_t star = t.find('*', start);
-    const std::string_view factor = trim(t.substr(start, star == std::string_view::npos ? t.npos : star - start));
+    const std::string_view factor = trim_text(t.substr(start, star == std::string_view::npos ? t.npos : star - start));
     if (factor.empty()) throw InputError(fmt::format("basis '{}': an empty factor around '*'", t));
     BasisFunction f = parse_factor(factor, t, system);
     result = result ? product(*result, f) : f;

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 std::string lower_extension(const fs::path& p) {
   std::string e = p.extension().string();
@@ -202,8 +202,8 @@ GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context)
       if (!g.is_number()) throw InputError(fmt::format("{}.grid has {}, not a number", where, g.dump()));
       p.grid.push_back(g.get<double>());
     }
-    p.rate_min = jp[i].contains("rate_min") ? number_or_inf(jp[i]["rate_min"], -kInf, where + ".rate_min") : -kInf;
-    p.rate_max = jp[i].contains("rate_max") ? number_or_inf(jp[i]["rate_max"], kInf, where + ".rate_max") : kInf;
+    p.rate_min = jp[i].contains("rate_min") ? number_or_inf(jp[i]["rate_min"], -kUnbounded, where + ".rate_min") : -kUnbounded;
+    p.rate_max = jp[i].contains("rate_max") ? number_or_inf(jp[i]["rate_max"], kUnbounded, where + ".rate_max") : kUnbounded;
     params.push_back(std::move(p));
   }
   const auto xs = internal::string_list(internal::required(j, "state_names", context), context + ": state_names");

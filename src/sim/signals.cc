@@ -23,7 +23,7 @@ void require_finite_signal(std::string_view what, double v) {
   if (!std::isfinite(v)) throw InputError(fmt::format("{} = {} is not a finite number", what, v));
 }
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_spec(std::string_view s) {
   const auto not_space = [](char c) { return c != ' ' && c != '\t' && c != '\r' && c != '\n'; };
   while (!s.empty() && !not_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && !not_space(s.back())) s.remove_suffix(1);
@@ -47,7 +47,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
 // Parses the whole token as a finite double. On failure returns false and
 // sets `why` to a description quoting the token.
 bool parse_number(std::string_view token, double& out, std::string& why) {
-  const std::string_view t = trim(token);
+  const std::string_view t = trim_spec(token);
   if (t.empty()) {
     why = "empty number";
     return false;
@@ -95,7 +95,7 @@ class SpecParser {
     if (eq == std::string_view::npos) {
       Fail("expected CHANNEL=KIND:ARGUMENTS with CHANNEL one of elevator, stabilizer, thrust");
     }
-    const std::string_view channel = trim(spec_.substr(0, eq));
+    const std::string_view channel = trim_spec(spec_.substr(0, eq));
     ChannelInfo info{nullptr, 1.0, ""};
     if (channel == "elevator") {
       info = {&signals.elevator, units::kDegToRad, "deg"};
@@ -110,7 +110,7 @@ class SpecParser {
     unit_ = info.unit;
     const std::string_view body = spec_.substr(eq + 1);
     const std::size_t colon = body.find(':');
-    const std::string_view kind = trim(body.substr(0, colon));
+    const std::string_view kind = trim_spec(body.substr(0, colon));
     const std::string_view args =
         colon == std::string_view::npos ? std::string_view{} : body.substr(colon + 1);
     kind_ = kind;
@@ -122,7 +122,7 @@ class SpecParser {
       if (kind == "csv") return ParseCsv(args, info.scale);
       Fail(fmt::format("unknown signal kind '{}' (allowed: step, pulses, doublet, csv)", kind));
     }();
-    signal.set_description(std::string(trim(spec_)));
+    signal.set_description(std::string(trim_spec(spec_)));
     info.list->push_back(std::move(signal));
   }
 
@@ -155,7 +155,7 @@ class SpecParser {
   std::vector<std::string_view> Fields(std::string_view args, std::size_t count) const {
     std::vector<std::string_view> fields = split(args, ':');
     if (args.empty() || fields.size() != count) {
-      Fail(fmt::format("'{}' has {} argument(s), expected {}: {}", trim(args),
+      Fail(fmt::format("'{}' has {} argument(s), expected {}: {}", trim_spec(args),
                        args.empty() ? 0 : fields.size(), count, Usage()));
     }
     return fields;
@@ -173,20 +173,20 @@ class SpecParser {
     const double t0 = Number(f[0], "START_S");
     const double w = Number(f[1], "HALF_WIDTH_S");
     const double a = Number(f[2], "AMPLITUDE");
-    if (!(w > 0.0)) Fail(fmt::format("doublet half-width '{}' s must be > 0", trim(f[1])));
+    if (!(w > 0.0)) Fail(fmt::format("doublet half-width '{}' s must be > 0", trim_spec(f[1])));
     return Signal::Doublet(t0, w, a * scale);
   }
 
   Signal ParsePulses(std::string_view args, double scale) const {
-    if (trim(args).empty()) Fail(fmt::format("no pulses given; expected {}", Usage()));
+    if (trim_spec(args).empty()) Fail(fmt::format("no pulses given; expected {}", Usage()));
     std::vector<Signal::Pulse> pulses;
     for (const std::string_view item_raw : split(args, ',')) {
-      const std::string_view item = trim(item_raw);
+      const std::string_view item = trim_spec(item_raw);
       const std::vector<std::string_view> parts = split(item, ':');
       if (parts.size() != 2) {
         Fail(fmt::format("pulse '{}' must be T0_S-T1_S:AMPLITUDE; expected {}", item, Usage()));
       }
-      const std::string_view range = trim(parts[0]);
+      const std::string_view range = trim_spec(parts[0]);
       // The separator is a '-' that is neither a leading sign nor an exponent sign.
       std::size_t sep = std::string_view::npos;
       for (std::size_t i = 1; i < range.size(); ++i) {
@@ -211,7 +211,7 @@ class SpecParser {
   }
 
   Signal ParseCsv(std::string_view args, double scale) const {
-    const std::string_view name = trim(args);
+    const std::string_view name = trim_spec(args);
     if (name.empty()) Fail(fmt::format("no file given; expected {}", Usage()));
     std::filesystem::path file(name);
     if (file.is_relative()) file = base_dir_ / file;
@@ -362,11 +362,11 @@ Signal read_signal_csv(const std::filesystem::path& file, double value_scale) {
   };
   while (std::getline(in, line_text)) {
     ++line;
-    const std::string_view text = trim(line_text);
+    const std::string_view text = trim_spec(line_text);
     if (text.empty() || text.front() == '#') continue;
     const std::vector<std::string_view> fields = split(text, ',');
     if (!have_header) {
-      if (fields.size() != 2 || trim(fields[0]) != "time_s" || trim(fields[1]) != "value") {
+      if (fields.size() != 2 || trim_spec(fields[0]) != "time_s" || trim_spec(fields[1]) != "value") {
         fail(fmt::format("expected the header 'time_s,value', found '{}'", text));
       }
       have_header = true;

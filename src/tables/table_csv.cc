@@ -13,7 +13,7 @@
 namespace aerolpv {
 namespace {
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_cell(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
@@ -25,10 +25,10 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   while (true) {
     const size_t comma = line.find(',', start);
     if (comma == std::string_view::npos) {
-      cells.push_back(trim(line.substr(start)));
+      cells.push_back(trim_cell(line.substr(start)));
       break;
     }
-    cells.push_back(trim(line.substr(start, comma - start)));
+    cells.push_back(trim_cell(line.substr(start, comma - start)));
     start = comma + 1;
   }
   return cells;
@@ -48,7 +48,7 @@ std::vector<Line> content_lines(std::string_view text) {
     size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     ++number;
-    const std::string_view line = trim(text.substr(start, end - start));
+    const std::string_view line = trim_cell(text.substr(start, end - start));
     if (!line.empty() && line.front() != '#') lines.push_back({number, line});
     if (end == text.size()) break;
     start = end + 1;

@@ -15,6 +15,7 @@
 #include "test_utilities/cli_runner.h"
 
 namespace {
+namespace cli_basics {
 
 namespace fs = std::filesystem;
 
@@ -109,10 +110,6 @@ TEST(Cli, HelpExitsZero) {
   EXPECT_EQ(run("simulate --help").code, 0);
 }
 
-}  // namespace
-
-namespace {
-
 TEST(Cli, ExportWritesTheGriddedModel) {
   const fs::path json = scratch_dir() / "jg.json";
   const CliRun r = run("export --model jacobian-grid --out " + json.string() + " --json");
@@ -131,4 +128,5 @@ TEST(Cli, ExportWritesTheGriddedModel) {
   EXPECT_FALSE(fs::exists(bad));
 }
 
+}  // namespace cli_basics
 }  // namespace

@@ -14,30 +14,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "test_utilities/cli_runner.h"
+
 namespace {
+namespace derivatives_cli {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
+using aerolpv::testing::CliRun;
 
-CliRun run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("aerolpv_deriv_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(AEROLPV_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+CliRun run(const std::string& args) { return aerolpv::testing::run_cli(args, "derivatives"); }
 
 TEST(DerivativesCli, JsonHasTheDocumentedFields) {
   const CliRun r = run("derivatives --aero complete --mode conventional --mach 0.65 --altitude 6096 --json");
@@ -88,4 +74,5 @@ TEST(DerivativesCli, LinearizeAcceptsEveryStraightTrimModeAndMach) {
   EXPECT_EQ(nlohmann::json::parse(p.out)["trim"]["mode"], "paper");
 }
 
+}  // namespace derivatives_cli
 }  // namespace

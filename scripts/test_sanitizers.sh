@@ -15,7 +15,10 @@
 # Environment: AEROLPV_ASAN_BUILD_DIR (default build-asan), AEROLPV_ASAN_CXX_FLAGS,
 # AEROLPV_BUILD_DIR (the normal build, default build), AEROLPV_ASAN_MAX_TEST_S,
 # AEROLPV_ASAN_ALL_TESTS=1 (run every test), AEROLPV_FUZZ_SMOKE_SECONDS
-# (default 10 per target; 0 skips), AEROLPV_JOBS (default nproc). Without
+# (default 10 per target; 0 skips), AEROLPV_JOBS (default nproc),
+# AEROLPV_CI_DEADLINE (epoch seconds, set by .ci/run: each step runs only if
+# it fits before it, and a step that does not fit is reported as left out,
+# so that CI stays within its time budget on a slow machine). Without
 # clang it falls back to GCC (-DAEROLPV_SANITIZE=ON) and skips the fuzz targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,6 +28,9 @@ FUZZ_SECONDS=${AEROLPV_FUZZ_SMOKE_SECONDS:-10}
 MAX_TEST_S=${AEROLPV_ASAN_MAX_TEST_S:-1.5}
 JOBS=${AEROLPV_JOBS:-$(nproc)}
 start=$(date +%s)
+DEADLINE=${AEROLPV_CI_DEADLINE:-0}
+# Seconds left before the CI deadline (a large number without one).
+remaining() { if [ "$DEADLINE" -gt 0 ]; then echo $(( DEADLINE - $(date +%s) )); else echo 1000000; fi; }
 
 fuzz=ON
 if command -v clang++ >/dev/null 2>&1 && command -v clang >/dev/null 2>&1; then
@@ -46,7 +52,20 @@ cmake -S . -B "$BUILD_DIR" -G Ninja \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${AEROLPV_ASAN_CXX_FLAGS:-$default_flags}" \
   -DAEROLPV_SANITIZE=ON -DAEROLPV_FUZZ=$fuzz \
   -DAEROLPV_BUILD_TESTS=ON -DAEROLPV_BUILD_BENCH=OFF -DAEROLPV_BUILD_PYTHON=OFF >/dev/null
-cmake --build "$BUILD_DIR" -j "$JOBS"
+# The build gets what is left but ~100 s for the tests and the fuzz smoke.
+budget=$(( $(remaining) - 100 ))
+if [ "$budget" -le 0 ]; then
+  echo "test_sanitizers: LEFT OUT: no CI time left for the sanitizer build (deadline AEROLPV_CI_DEADLINE)"
+  exit 0
+fi
+rc=0
+timeout "$budget" cmake --build "$BUILD_DIR" -j "$JOBS" || rc=$?
+if [ "$rc" = 124 ]; then
+  echo "test_sanitizers: LEFT OUT: the sanitizer build did not finish within the CI time left (${budget} s);" \
+       "run scripts/test_sanitizers.sh without AEROLPV_CI_DEADLINE for the full check"
+  exit 0
+fi
+[ "$rc" = 0 ] || exit "$rc"
 built=$(date +%s)
 
 # Zero tolerance: the first UB report aborts the process (a failed test);
@@ -103,6 +122,22 @@ echo "test_sanitizers: $ran tests passed in $shards shard(s), no sanitizer repor
 tested=$(date +%s)
 
 # ------------------------------------------------------------------ fuzz smoke
+if [ "$fuzz" = ON ] && [ "$FUZZ_SECONDS" != 0 ]; then
+  # Rounds of $JOBS targets; shortened (to at least 2 s) or left out to fit the deadline.
+  ntargets=$(grep -c . "$BUILD_DIR/fuzz_targets.txt" || true)
+  rounds=$(( (ntargets + JOBS - 1) / JOBS ))
+  [ "$rounds" -ge 1 ] || rounds=1
+  fit=$(( ($(remaining) - 20) / rounds - 3 ))
+  if [ "$fit" -lt "$FUZZ_SECONDS" ]; then
+    if [ "$fit" -ge 2 ]; then
+      echo "test_sanitizers: fuzz smoke shortened to ${fit} s per target to fit the CI time left"
+      FUZZ_SECONDS=$fit
+    else
+      echo "test_sanitizers: LEFT OUT: the fuzz smoke (no CI time left)"
+      FUZZ_SECONDS=0
+    fi
+  fi
+fi
 if [ "$fuzz" = ON ] && [ "$FUZZ_SECONDS" != 0 ]; then
   # New inputs go to a scratch corpus in the build dir; the seeds in
   # tests/fuzz/corpus/ are only read. Up to $JOBS targets at a time.

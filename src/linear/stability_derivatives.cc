@@ -173,20 +173,26 @@ nlohmann::json dimensional_json(const DimensionalDerivatives& d) {
   return j;
 }
 
+// E of E x' = F x (x = u, w, q, theta): the u' and w' derivatives move to
+// the left-hand side.
+Eigen::Matrix4d four_state_rate_coupling(const DimensionalDerivatives& d) {
+  Eigen::Matrix4d e = Eigen::Matrix4d::Identity();
+  e(0, 0) = 1.0 - d.xudot;
+  e(1, 0) = -d.zudot;
+  e(2, 0) = -d.mudot;
+  e(0, 1) = -d.xwdot;
+  e(1, 1) = 1.0 - d.zwdot;
+  e(2, 1) = -d.mwdot;
+  return e;
+}
+
 }  // namespace
 
 std::string_view to_string(DerivativeAxes axes) { return axes == DerivativeAxes::kBody ? "body" : "stability"; }
 
 Eigen::Matrix4d DimensionalDerivatives::four_state_a() const {
   const double g = units::kStandardGravity;
-  // E x' = F x with E carrying the w' derivatives.
-  Eigen::Matrix4d e = Eigen::Matrix4d::Identity();
-  e(0, 0) = 1.0 - xudot;
-  e(1, 0) = -zudot;
-  e(2, 0) = -mudot;
-  e(0, 1) = -xwdot;
-  e(1, 1) = 1.0 - zwdot;
-  e(2, 1) = -mwdot;
+  const Eigen::Matrix4d e = four_state_rate_coupling(*this);
   Eigen::Matrix4d f = Eigen::Matrix4d::Zero();
   f.row(0) << xu, xw, xq - w0_m_s, -g * std::cos(theta0_rad);
   f.row(1) << zu, zw, zq + u0_m_s, -g * std::sin(theta0_rad);
@@ -196,13 +202,7 @@ Eigen::Matrix4d DimensionalDerivatives::four_state_a() const {
 }
 
 Eigen::Matrix<double, 4, 3> DimensionalDerivatives::four_state_b() const {
-  Eigen::Matrix4d e = Eigen::Matrix4d::Identity();
-  e(0, 0) = 1.0 - xudot;
-  e(1, 0) = -zudot;
-  e(2, 0) = -mudot;
-  e(0, 1) = -xwdot;
-  e(1, 1) = 1.0 - zwdot;
-  e(2, 1) = -mwdot;
+  const Eigen::Matrix4d e = four_state_rate_coupling(*this);
   Eigen::Matrix<double, 4, 3> f = Eigen::Matrix<double, 4, 3>::Zero();
   f.row(0) << x_elevator, x_stabilizer, x_thrust;
   f.row(1) << z_elevator, z_stabilizer, z_thrust;

@@ -23,7 +23,7 @@ namespace aerolpv::cli {
 void AircraftOptions::add_to(CLI::App* app) {
   app->add_option("--data-dir", data_dir,
                   "Data directory holding b747/aircraft.json (default: built-in; or env AEROLPV_DATA_DIR)");
-  app->add_option("--aero", aero, "Aerodynamic model: reduced (paper eqs. 23-26) or complete (Hanke build-up)")
+  aero_flag = app->add_option("--aero", aero, "Aerodynamic model: reduced (paper eqs. 23-26) or complete (Hanke build-up)")
       ->check(CLI::IsMember({"reduced", "complete"}));
   app->add_flag("--drag-correction", drag_correction,
                 "Apply the CR-2144 Fig. IX-6 cruise drag correction (docs/data.md)");
@@ -36,6 +36,15 @@ void AircraftOptions::add_to(CLI::App* app) {
   app->add_flag("--no-alpha-dot", no_alpha_dot, "Leave out Cm_alphadot (and CL_alphadot, complete model)");
   app->add_flag("--no-stabilizer-drag", no_stabilizer_drag, "Complete model: leave out dCD/dsigma");
   app->add_flag("--no-stabilizer-lift", no_stabilizer_lift, "Complete model: leave out CL_sigma");
+  app->add_flag("--cr2144", cr2144,
+                "The CR-2144 configuration: the same as --aero complete --drag-correction --cm-correction "
+                "--cm-mach-slope-correction --no-load-factor (docs/validation.md, Dynamics)");
+  std::vector<std::string> methods;
+  for (const auto& entry : EnumNames<Interpolation>::kNames) methods.emplace_back(entry.second);
+  app->add_option("--interpolation", interpolation,
+                  "How the aerodynamic tables interpolate: linear (the data's and the paper's, default) or "
+                  "monotone-cubic (C1, no breakpoint kinks in Jacobians; docs/validation.md)")
+      ->check(CLI::IsMember(methods));
   app->add_option("--mass-kg", mass_kg, "Aircraft mass, kg (default: data set)");
   app->add_option("--iyy-kg-m2", iyy_kg_m2, "Pitch moment of inertia, kg m^2 (default: data set)");
   app->add_option("--xcg", xcg_mac, "Centre of gravity, fraction of MAC (default: data set)");
@@ -75,9 +84,21 @@ AeroOptions AircraftOptions::aero_options() const {
   o.cm_mach_slope_correction = cm_mach_slope_correction;
   o.aeroelastic_increments = !no_aeroelastic;
   o.load_factor_terms = !no_load_factor;
+  if (cr2144) {
+    if (aero == "reduced" && aero_flag != nullptr && aero_flag->count() > 0) {
+      throw InputError("--cr2144 is the complete model's configuration; it cannot be combined with --aero reduced");
+    }
+    const AeroOptions c = AeroOptions::cr2144_configuration();
+    o.model = c.model;
+    o.cruise_drag_correction = c.cruise_drag_correction;
+    o.cm_mach_correction = c.cm_mach_correction;
+    o.cm_mach_slope_correction = c.cm_mach_slope_correction;
+    o.load_factor_terms = c.load_factor_terms;
+  }
   o.alpha_dot_terms = !no_alpha_dot;
   o.stabilizer_drag = !no_stabilizer_drag;
   o.stabilizer_lift = !no_stabilizer_lift;
+  o.interpolation = parse_enum<Interpolation>(interpolation);
   if (cm_correction && o.model == AeroModelKind::kReduced) {
     static bool warned = false;
     if (!warned) {

@@ -34,6 +34,9 @@ struct AircraftOptions {
   bool cm_mach_slope_correction = false;
   bool no_aeroelastic = false, no_load_factor = false, no_alpha_dot = false;  ///< build-up switches
   bool no_stabilizer_drag = false, no_stabilizer_lift = false;
+  bool cr2144 = false;               ///< AeroOptions::cr2144_configuration()
+  CLI::Option* aero_flag = nullptr;  ///< --aero, to tell a given "reduced" from the default
+  std::string interpolation = "linear";  ///< linear | monotone-cubic (EnumNames<Interpolation>)
   double mass_kg = 0.0;              ///< 0: from the data
   double iyy_kg_m2 = 0.0;            ///< 0: from the data
   double xcg_mac = -1.0;             ///< < 0: from the data

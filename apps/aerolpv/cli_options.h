@@ -9,6 +9,7 @@
 /// the result, naming the flag.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -74,10 +75,19 @@ class OptionFlags {
         CLI::Option* o = nullptr;
         if constexpr (std::is_same_v<F, bool>) {
           o = app->add_option(flag, *f.value, help + " (true/false)");
+        } else if constexpr (NamedEnum<F>) {
+          std::map<std::string, F> names;
+          for (const auto& [value, name] : EnumNames<F>::kNames) names.emplace(std::string(name), value);
+          o = app->add_option(flag, *f.value, help + fmt::format(" ({})", enum_choices<F>()))
+                  ->transform(CLI::CheckedTransformer(names));
         } else {
           o = app->add_option(flag, *f.value, help);
         }
-        o->capture_default_str()->group(group);
+        if constexpr (NamedEnum<F>) {
+          o->default_str(std::string(enum_name(*f.value)))->group(group);
+        } else {
+          o->capture_default_str()->group(group);
+        }
         bound->push_back({o, f.value, std::type_index(typeid(F))});
       }
     }

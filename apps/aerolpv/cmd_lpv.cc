@@ -14,7 +14,7 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/io/atomic_file.h"
-#include "aerolpv/io/options_json.h"
+#include "aerolpv/core/options_json.h"
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/lpv_from_export.h"
 #include "aerolpv/lpv/lpv_norm.h"

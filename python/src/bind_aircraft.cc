@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
+#include "bind_options.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
@@ -91,64 +92,33 @@ void bind_aircraft(py::module_& m) {
   m.attr("INPUT_UNITS") = names(kInputUnits);
 
   // ------------------------------------------------------------ AeroOptions
-  py::class_<AeroOptions>(m, "AeroOptions",
-                          "Which aerodynamic model to evaluate (aero/aero_options.h): the paper's\n"
-                          "reduced set, eqs. (23)-(26), or the complete Hanke build-up, and which\n"
-                          "CR-2144 corrections to apply. Every function taking `aero=` also accepts\n"
-                          "the names 'reduced' and 'complete'.")
-      .def(py::init([](const std::string& model, bool cruise_drag_correction,
-                       bool cm_mach_correction) {
+  // The fields, their docs, keyword construction, repr and to_dict/from_dict
+  // come from AeroOptions::Serialize (the schema of the CLI and JSON).
+  bind_options<AeroOptions>(
+      m, "AeroOptions",
+      "Which aerodynamic model to evaluate (aero/aero_options.h): the paper's reduced set,\n"
+      "eqs. (23)-(26), or the complete Hanke build-up; which CR-2144 corrections to apply;\n"
+      "which build-up terms to keep; and how the tables interpolate. Every function taking\n"
+      "`aero=` also accepts the names 'reduced' and 'complete'. AeroOptions('complete', ...)\n"
+      "takes the model as its first argument.")
+      .def(py::init([](const std::string& model, py::kwargs kwargs) {
              AeroOptions o;
              o.model = parse_aero_model_kind(model);
-             o.cruise_drag_correction = cruise_drag_correction;
-             o.cm_mach_correction = cm_mach_correction;
+             py::object self = py::cast(&o, py::return_value_policy::reference);
+             for (const auto& [key, value] : kwargs) {
+               const std::string k = py::str(key);
+               if (!py::hasattr(self, k.c_str())) {
+                 throw py::type_error(fmt::format("AeroOptions: unknown option '{}'", k));
+               }
+               self.attr(k.c_str()) = value;
+             }
              return o;
            }),
-           py::arg("model") = "reduced", py::arg("cruise_drag_correction") = false,
-           py::arg("cm_mach_correction") = false,
-           "model: 'reduced' (the paper's) or 'complete'; cruise_drag_correction: add the "
-           "CR-2144 Fig. IX-6 drag fit; cm_mach_correction: add the CR-2144 Cm_alpha(M) fit.")
-      .def_property(
-          "model", [](const AeroOptions& o) { return std::string(to_string(o.model)); },
-          [](AeroOptions& o, const std::string& s) { o.model = parse_aero_model_kind(s); },
-          "'reduced' or 'complete'.")
-      .def_readwrite("cruise_drag_correction", &AeroOptions::cruise_drag_correction,
-                     "Add the CR-2144 drag fit dCD(CL*, M).")
-      .def_readwrite("cm_mach_correction", &AeroOptions::cm_mach_correction,
-                     "Add the CR-2144 Cm_alpha(M) fit dCm(alpha_w, M).")
-      .def_readwrite("cm_mach_slope_correction", &AeroOptions::cm_mach_slope_correction,
-                     "Add the CR-2144 Cm_M (Mach tuck) fit dCm(M, h) (default False).")
-      .def_readwrite("aeroelastic_increments", &AeroOptions::aeroelastic_increments,
-                     "Complete model: the flexible-airplane increments dCL_ae, dCLalpha_ae, dCm_ae, "
-                     "dCmalpha_ae (default True).")
-      .def_readwrite("load_factor_terms", &AeroOptions::load_factor_terms,
-                     "Complete model: the inertia-relief terms dCL_nz n_z, dCm_nz n_z (default True).")
-      .def_readwrite("alpha_dot_terms", &AeroOptions::alpha_dot_terms,
-                     "Cm_alphadot (both models) and CL_alphadot (complete) (default True).")
-      .def_readwrite("stabilizer_drag", &AeroOptions::stabilizer_drag,
-                     "Complete model: the stabilizer drag dCD/dsigma sigma (default True).")
-      .def_readwrite("stabilizer_lift", &AeroOptions::stabilizer_lift,
-                     "Complete model: the stabilizer lift K_alpha CL_sigma sigma (default True).")
-      .def("to_dict",
-           [](const AeroOptions& o) {
-             py::dict d;
-             d["model"] = std::string(to_string(o.model));
-             d["cruise_drag_correction"] = o.cruise_drag_correction;
-             d["cm_mach_correction"] = o.cm_mach_correction;
-             d["cm_mach_slope_correction"] = o.cm_mach_slope_correction;
-             d["aeroelastic_increments"] = o.aeroelastic_increments;
-             d["load_factor_terms"] = o.load_factor_terms;
-             d["alpha_dot_terms"] = o.alpha_dot_terms;
-             d["stabilizer_drag"] = o.stabilizer_drag;
-             d["stabilizer_lift"] = o.stabilizer_lift;
-             return d;
-           },
-           "The options as a dict.")
-      .def("__repr__", [](const AeroOptions& o) {
-        return fmt::format("AeroOptions(model='{}', cruise_drag_correction={}, cm_mach_correction={})",
-                           to_string(o.model), o.cruise_drag_correction ? "True" : "False",
-                           o.cm_mach_correction ? "True" : "False");
-      });
+           py::arg("model"))
+      .def_static("cr2144_configuration", &AeroOptions::cr2144_configuration,
+                  "The complete model with the cruise-drag, Cm(alpha, M) and Cm_M corrections on and the\n"
+                  "load-factor terms off: the configuration validated against CR-2144's dynamics\n"
+                  "(docs/validation.md).");
 
   // ------------------------------------------------------------ params and limits
   py::class_<AircraftParams>(m, "AircraftParams",

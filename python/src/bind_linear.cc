@@ -130,6 +130,15 @@ void bind_linear(py::module_& m) {
                              "f(x0, u0): the affine term (zero at an equilibrium).")
       .def_readonly("trim", &LinearModel::trim, "The TrimResult (linearize_at_trim only), else None.")
       .def_readonly("clamped_lookups", &LinearModel::clamped_lookups)
+      .def_property_readonly(
+          "on_breakpoints",
+          [](const LinearModel& l) {
+            py::list out;
+            for (const BreakpointHit& h : l.on_breakpoints) out.append(py::make_tuple(h.table, h.axis, h.value));
+            return out;
+          },
+          "(table, axis, value) of every table argument on a breakpoint where the derivative has a\n"
+          "kink: A and B there hold the one-sided slope (empty with no such lookup).")
       .def_property_readonly_static("state_names", [](py::object) { return name_tuple(kStateNames); })
       .def_property_readonly_static("state_units", [](py::object) { return name_tuple(kStateUnits); })
       .def_property_readonly_static("input_names", [](py::object) { return name_tuple(kInputNames); })

@@ -2,7 +2,7 @@
 // Serialize (core/options_schema.h): keyword construction that rejects
 // unknown names, one property per field (doc with unit and range), range
 // validation on every assignment, repr, and to_dict/from_dict through the
-// same JSON schema as the CLI and files (io/options_json.h). Nested Options
+// same JSON schema as the CLI and files (core/options_json.h). Nested Options
 // are properties returning the nested object (by reference).
 #pragma once
 
@@ -15,7 +15,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "aerolpv/core/options_schema.h"
-#include "aerolpv/io/options_json.h"
+#include "aerolpv/core/options_json.h"
 #include "bind_common.h"
 
 namespace aerolpv::python {
@@ -82,6 +82,28 @@ struct PropertyBinder {
           [field_name](T& self, const F& v) {
             with_field(self, field_name, [&](const auto& g) {
               if constexpr (std::is_same_v<std::remove_pointer_t<decltype(g.value)>, F>) *g.value = v;
+            });
+          },
+          help.c_str());
+    } else if constexpr (NamedEnum<F>) {
+      // Enums are their names in Python, as in JSON and on the command line.
+      help += fmt::format(" (one of {})", enum_choices<F>());
+      cls->def_property(
+          field_name.c_str(),
+          [field_name](T& self) {
+            std::string out;
+            with_field(self, field_name, [&](const auto& g) {
+              if constexpr (std::is_same_v<std::remove_pointer_t<decltype(g.value)>, F>) {
+                out = std::string(enum_name(*g.value));
+              }
+            });
+            return out;
+          },
+          [field_name](T& self, const std::string& v) {
+            with_field(self, field_name, [&](const auto& g) {
+              if constexpr (std::is_same_v<std::remove_pointer_t<decltype(g.value)>, F>) {
+                *g.value = parse_enum<F>(v);
+              }
             });
           },
           help.c_str());

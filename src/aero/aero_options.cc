@@ -6,14 +6,8 @@
 
 namespace aerolpv {
 
-std::string_view to_string(AeroModelKind kind) {
-  return kind == AeroModelKind::kReduced ? "reduced" : "complete";
-}
+std::string_view to_string(AeroModelKind kind) { return enum_name(kind); }
 
-AeroModelKind parse_aero_model_kind(std::string_view text) {
-  if (text == "reduced") return AeroModelKind::kReduced;
-  if (text == "complete") return AeroModelKind::kComplete;
-  throw InputError(fmt::format("aero model '{}' is unknown (allowed: reduced, complete)", text));
-}
+AeroModelKind parse_aero_model_kind(std::string_view text) { return parse_enum<AeroModelKind>(text); }
 
 }  // namespace aerolpv

@@ -9,6 +9,7 @@
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
 #include "aerolpv/core/json_number.h"
+#include "aerolpv/linear/breakpoint_report.h"
 
 namespace aerolpv {
 namespace {
@@ -61,6 +62,7 @@ std::string LinearModel::FullReport() const {
   for (int i = 0; i < kNumStates; ++i) os << fmt::format(" {:.3e}", xdot0(i));
   os << "\n";
   if (clamped_lookups > 0) os << fmt::format("  clamped lookups {} (extrapolated tables)\n", clamped_lookups);
+  os << breakpoint_report(on_breakpoints);
   os << modes().FullReport();
   return os.str();
 }
@@ -81,6 +83,7 @@ nlohmann::json LinearModel::to_json() const {
   modes_json.erase("eigenvalues");
   j["modes"] = modes_json;
   j["clamped_lookups"] = clamped_lookups;
+  j["on_breakpoints"] = breakpoints_json(on_breakpoints);
   j["trim"] = trim ? trim->to_json() : nlohmann::json(nullptr);
   return j;
 }
@@ -95,6 +98,7 @@ LinearModel linearize(const Aircraft& ac, const AeroOptions& aero, const StateVe
   }
   require_positive("linearize: speed", x(StateIndex::kSpeed), "m/s");
   LookupCounter counter;
+  counter.record_breakpoints = true;
   const ModelJacobians jac = model_jacobians(ac, aero, x, u, &counter);
   LinearModel out;
   out.a = jac.a;
@@ -103,6 +107,7 @@ LinearModel linearize(const Aircraft& ac, const AeroOptions& aero, const StateVe
   out.u0 = u;
   out.xdot0 = jac.xdot;
   out.clamped_lookups = counter.clamped;
+  out.on_breakpoints = counter.on_breakpoints;
   return out;
 }
 

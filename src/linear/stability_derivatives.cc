@@ -15,6 +15,8 @@
 #include "aerolpv/core/scalar.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
+#include "aerolpv/core/options_json.h"
+#include "aerolpv/linear/breakpoint_report.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
 
 namespace aerolpv {
@@ -283,10 +285,15 @@ StabilityDerivatives stability_derivatives(const Aircraft& ac, const AeroOptions
   out.point.dynamic_pressure_pa = fq.dynamic_pressure_pa;
   out.point.load_factor = fq.load_factor;
   out.nondimensional = nondimensional(ac, aero, x, u, nullptr);
-  out.body = dimensional(ac, aero, x, u, DerivativeAxes::kBody, nullptr);
+  // The body-axis AD evaluation records the arguments that sit on a kink
+  // (only those that vary with u, w, q, w' or the controls).
+  LookupCounter kinks;
+  kinks.record_breakpoints = true;
+  out.body = dimensional(ac, aero, x, u, DerivativeAxes::kBody, &kinks);
   out.stability = dimensional(ac, aero, x, u, DerivativeAxes::kStability, nullptr);
   out.four_state_modes = analyze_four_state_modes(out.body.four_state_a());
   out.clamped_lookups = counter.clamped;
+  out.on_breakpoints = kinks.on_breakpoints;
   return out;
 }
 
@@ -305,15 +312,7 @@ StabilityDerivatives stability_derivatives_at_trim(const Aircraft& ac, const Aer
 
 nlohmann::json StabilityDerivatives::to_json() const {
   nlohmann::json j;
-  j["aero"] = {{"model", std::string(to_string(aero.model))},
-               {"cruise_drag_correction", aero.cruise_drag_correction},
-               {"cm_mach_correction", aero.cm_mach_correction},
-               {"cm_mach_slope_correction", aero.cm_mach_slope_correction},
-               {"aeroelastic_increments", aero.aeroelastic_increments},
-               {"load_factor_terms", aero.load_factor_terms},
-               {"alpha_dot_terms", aero.alpha_dot_terms},
-               {"stabilizer_drag", aero.stabilizer_drag},
-               {"stabilizer_lift", aero.stabilizer_lift}};
+  j["aero"] = options_to_json(aero);
   j["point"] = {{"alpha_deg", json_number(point.alpha_rad * units::kRadToDeg)},
                 {"speed_m_s", json_number(point.speed_m_s)},
                 {"altitude_m", json_number(point.altitude_m)},
@@ -339,6 +338,7 @@ nlohmann::json StabilityDerivatives::to_json() const {
   fs["phugoid"].erase("participation");
   j["four_state"] = fs;
   j["clamped_lookups"] = clamped_lookups;
+  j["on_breakpoints"] = breakpoints_json(on_breakpoints);
   j["trim"] = trim ? trim->to_json() : nlohmann::json(nullptr);
   return j;
 }
@@ -374,6 +374,7 @@ std::string StabilityDerivatives::FullReport() const {
   os << "    " << four_state_modes.short_period.describe() << "\n";
   os << "    " << four_state_modes.phugoid.describe() << "\n";
   if (clamped_lookups > 0) os << fmt::format("  clamped lookups {} (extrapolated tables)\n", clamped_lookups);
+  os << breakpoint_report(on_breakpoints);
   return os.str();
 }
 

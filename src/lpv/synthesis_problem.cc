@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/core/error.h"
-#include "aerolpv/io/options_json.h"
+#include "aerolpv/core/options_json.h"
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/lpv_from_export.h"
 #include "aerolpv/lpv/lpv_system_file.h"

@@ -15,15 +15,7 @@
 
 namespace aerolpv::studies::b747_control {
 
-AeroOptions study_aero_options() {
-  AeroOptions a;
-  a.model = AeroModelKind::kComplete;
-  a.cruise_drag_correction = true;
-  a.cm_mach_correction = true;
-  a.cm_mach_slope_correction = true;
-  a.load_factor_terms = false;
-  return a;
-}
+AeroOptions study_aero_options() { return AeroOptions::cr2144_configuration(); }
 
 Actuators study_actuators(const Aircraft& ac) {
   const double inf = std::numeric_limits<double>::infinity();

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "aerolpv/core/options_json.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/nonlinear_model.h"
@@ -260,9 +261,7 @@ ControlStudyResult run_control_study(const Aircraft& ac, const PaperData& paper,
   r.claims = make_claims(r);
   const ClosedLoopOptions& cl = options.closed_loop;
   r.configuration = {
-      {"aero", {{"model", "complete"}, {"cruise_drag_correction", aero.cruise_drag_correction},
-                {"cm_mach_correction", aero.cm_mach_correction}, {"cm_mach_slope_correction", aero.cm_mach_slope_correction},
-                {"load_factor_terms", aero.load_factor_terms}}},
+      {"aero", options_to_json(aero)},
       {"weights", options.design.weights.to_json()},
       {"synthesis", {{"backoff", options.design.synthesis.backoff}, {"gap_tolerance", options.design.synthesis.sdp.gap_tolerance}}},
       {"actuators", {{"elevator_time_constant_s", act.elevator.time_constant_s},

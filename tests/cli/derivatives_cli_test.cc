@@ -58,6 +58,36 @@ TEST(DerivativesCli, BadInputIsOneLineAndExitTwo) {
   }
 }
 
+TEST(DerivativesCli, Cr2144AndInterpolationFlagsAndBreakpointReport) {
+  // --cr2144 is the four flags it stands for: the same JSON.
+  const CliRun a = run("derivatives --cr2144 --mode conventional --mach 0.65 --altitude 6096 --json");
+  const CliRun b = run(
+      "derivatives --aero complete --drag-correction --cm-correction --cm-mach-slope-correction --no-load-factor "
+      "--mode conventional --mach 0.65 --altitude 6096 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(nlohmann::json::parse(a.out)["aero"]["interpolation"], "linear");
+  // On Mach 0.80 (a breakpoint) the linear report names it; the cubic's does not.
+  const CliRun lin = run("linearize --aero complete --mode conventional --mach 0.8 --altitude 12192 --json");
+  ASSERT_EQ(lin.code, 0) << lin.err;
+  const nlohmann::json lj = nlohmann::json::parse(lin.out);
+  bool mach_hit = false;
+  for (const auto& h : lj["on_breakpoints"]) mach_hit = mach_hit || h["axis"] == "mach";
+  EXPECT_TRUE(mach_hit);
+  const CliRun cub = run("derivatives --aero complete --interpolation monotone-cubic --mode conventional --mach 0.8 "
+                         "--altitude 12192");
+  ASSERT_EQ(cub.code, 0) << cub.err;
+  EXPECT_EQ(cub.out.find("mach = 0.8"), std::string::npos) << cub.out;
+  // Bad values: one line, exit 2.
+  for (const std::string args : {"derivatives --cr2144 --aero reduced --mode conventional --mach 0.6 --altitude 7000",
+                                 "derivatives --interpolation spline --mode conventional --mach 0.6 --altitude 7000"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+}
+
 TEST(DerivativesCli, LinearizeAcceptsEveryStraightTrimModeAndMach) {
   const CliRun r = run("linearize --mode conventional --mach 0.8 --altitude 6096 --aero complete --json");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -1,4 +1,4 @@
-// The option schema (core/options_schema.h, io/options_json.h) on the real
+// The option schema (core/options_schema.h, core/options_json.h) on the real
 // Options structs: JSON round trip, validation that names the field, unknown
 // keys and wrong types rejected.
 
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/core/error.h"
-#include "aerolpv/io/options_json.h"
+#include "aerolpv/core/options_json.h"
 #include "aerolpv/lpv/lpv_norm.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
 

@@ -147,12 +147,11 @@ AeroOptions as_published() {
 
 /// The configuration docs/validation.md recommends for dynamics: the complete
 /// model with the three CR-2144 corrections and without the load-factor terms.
-AeroOptions cr2144_configuration() {
-  AeroOptions o = as_published();
-  o.cruise_drag_correction = true;
-  o.cm_mach_correction = true;
-  o.cm_mach_slope_correction = true;
-  o.load_factor_terms = false;
+AeroOptions cr2144_configuration() { return AeroOptions::cr2144_configuration(); }
+
+AeroOptions cr2144_configuration_cubic() {
+  AeroOptions o = cr2144_configuration();
+  o.interpolation = Interpolation::kMonotoneCubic;
   return o;
 }
 
@@ -172,6 +171,7 @@ TEST(Cr2144Dynamics, PrintTables) {
   v.cruise_drag_correction = v.cm_mach_correction = true;
   print_table("complete, drag and Cm(alpha, M) corrections", v);
   print_table("CR-2144 configuration", cr2144_configuration());
+  print_table("CR-2144 configuration, monotone-cubic interpolation", cr2144_configuration_cubic());
   print_table("reduced model", AeroOptions{});
 }
 
@@ -265,6 +265,40 @@ TEST(Cr2144Dynamics, Cr2144ConfigurationTargets) {
       default:  // FC3, FC6, FC8: every target met
         EXPECT_LT(std::abs(err_wn(ph, pph)), 0.10);
         EXPECT_LT(std::abs(err_zeta(ph, pph)), 0.25);
+    }
+  }
+}
+
+// The monotone-cubic option on the CR-2144 configuration (docs/validation.md,
+// "Smooth interpolation"): the short period and trim barely move (the Cm and
+// CL slopes change little), the phugoid moves a lot, because the Cm_M
+// correction was fitted to the Mach slopes of the linear cells.
+TEST(Cr2144Dynamics, MonotoneCubicOnTheCr2144Configuration) {
+  for (const test::Cr2144Condition& c : test::cr2144_clean_conditions()) {
+    const Row r = build(c, cr2144_configuration_cubic());
+    const ModeInfo &sp = r.ours.short_period, &psp = r.published.short_period;
+    const ModeInfo &ph = r.ours.phugoid, &pph = r.published.phugoid;
+    SCOPED_TRACE(fmt::format("FC{}", c.fc));
+    ASSERT_TRUE(sp.oscillatory);
+    if (c.fc == 8) {
+      EXPECT_NEAR(err_wn(sp, psp), -0.35, 0.03);  // Cm_basic above alpha_w 9 deg, as with linear
+    } else {
+      EXPECT_LT(std::abs(err_wn(sp, psp)), 0.10);
+      EXPECT_LT(std::abs(err_zeta(sp, psp)), 0.10);  // FC10 too (-9 %, linear -14 %)
+    }
+    switch (c.fc) {
+      case 4:  // a pair again (linear: real roots), 25 % slow
+        ASSERT_TRUE(ph.oscillatory);
+        EXPECT_NEAR(err_wn(ph, pph), -0.25, 0.03);
+        break;
+      case 7:  // still split
+        EXPECT_FALSE(ph.oscillatory);
+        break;
+      case 9:  // zeta 0.027 against 0.051 (linear 0.128)
+        EXPECT_NEAR(err_zeta(ph, pph), -0.46, 0.05);
+        break;
+      default:
+        break;
     }
   }
 }

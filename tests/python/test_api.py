@@ -282,3 +282,30 @@ def test_stability_derivatives_dict_and_switches(aircraft):
         aerolpv.stability_derivatives(aircraft, mode="pull-up", speed_m_s=203.0, altitude_m=7000.0)
     with pytest.raises(aerolpv.InputError):
         aerolpv.stability_derivatives(aircraft, alpha_deg=2.29, speed_m_s=203.0, mach=0.6)
+
+
+def test_aero_options_schema_class_interpolation_and_breakpoints(aircraft):
+    # The class comes from AeroOptions::Serialize: every field, keyword or
+    # positional model, validation naming the allowed values.
+    o = aerolpv.AeroOptions(model="complete", interpolation="monotone-cubic", load_factor_terms=False)
+    assert o.to_dict()["interpolation"] == "monotone-cubic"
+    assert "interpolation='monotone-cubic'" in repr(o)
+    assert aerolpv.AeroOptions.from_dict(o.to_dict()).to_dict() == o.to_dict()
+    with pytest.raises(ValueError, match="monotone-cubic"):
+        aerolpv.AeroOptions(interpolation="spline")
+    with pytest.raises(TypeError, match="unknown option"):
+        aerolpv.AeroOptions("complete", interpolatoin="linear")
+    c = aerolpv.AeroOptions.cr2144_configuration()
+    assert (c.model, c.cruise_drag_correction, c.cm_mach_correction, c.cm_mach_slope_correction,
+            c.load_factor_terms) == ("complete", True, True, True, False)
+
+    # On the Mach 0.80 breakpoint (40,000 ft): linear names the Mach tables,
+    # the cubic does not, and its A is continuous across the breakpoint.
+    lin = aerolpv.linearize_at_trim(aircraft, mode="conventional", mach=0.8, altitude_m=12192.0,
+                                    aero=aerolpv.AeroOptions("complete"))
+    assert ("cl_basic", "mach") in [(t, a) for t, a, _ in lin.on_breakpoints]
+    cub = aerolpv.linearize_at_trim(aircraft, mode="conventional", mach=0.8, altitude_m=12192.0,
+                                    aero=aerolpv.AeroOptions("complete", interpolation="monotone-cubic"))
+    assert "mach" not in [a for _, a, _ in cub.on_breakpoints]
+    d = aerolpv.stability_derivatives(aircraft, mode="conventional", mach=0.8, altitude_m=12192.0, aero="complete")
+    assert any(h["axis"] == "mach" for h in d["on_breakpoints"])

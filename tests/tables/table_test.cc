@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "aerolpv/core/error.h"
 #include "aerolpv/tables/table_csv.h"
 
@@ -91,6 +93,143 @@ TEST(TableCsv, OneDimensionalHeaderIsChecked) {
   EXPECT_NO_THROW(parse_table1d_csv("mach,value\n0,1\n1,2\n", "m.csv", "t", "mach"));
   EXPECT_THROW(parse_table1d_csv("mach_deg,value\n0,1\n", "m.csv", "t", "mach"), DataError);
   EXPECT_THROW(parse_table1d_csv("mach,value\n0,1,3\n", "m.csv", "t", "mach"), DataError);
+}
+
+
+// ---------------------------------------------------------------- monotone cubic
+// Reference values from scipy 1.10 (an independent implementation):
+//   PchipInterpolator([0, 1, 2.5, 4, 6], [2, 4, 3, 3.5, 7])(x) and .derivative()(x)
+// and, in 2-D, PchipInterpolator(r, PchipInterpolator(c, Z, axis=1)(cq))(rq)
+// with Z below (central differences of that for the derivatives).
+
+Table1D cubic_1d() { return Table1D("p", Axis{"x", {0.0, 1.0, 2.5, 4.0, 6.0}}, {2.0, 4.0, 3.0, 3.5, 7.0}); }
+
+TEST(TableMonotoneCubic, OneDimensionalMatchesScipyPchip) {
+  const Table1D t = cubic_1d();
+  const std::vector<double> x{0.3, 1.0, 1.7, 2.5, 3.1, 4.9, 5.5};
+  const std::vector<double> y{2.8828, 4.0, 3.5499259259259257, 3.0, 3.097889298892989, 4.565919115709014,
+                              5.784112249604639};
+  const std::vector<double> dy{2.734666666666667, 0.0, -0.9955555555555555, 0.0, 0.3064206642066421,
+                               1.7456704665260943, 2.279149644175013};
+  for (size_t i = 0; i < x.size(); ++i) {
+    EXPECT_NEAR(t(x[i], nullptr, Interpolation::kMonotoneCubic), y[i], 1e-13) << "x = " << x[i];
+    const AutoDiffXd xa = make_variable<AutoDiffXd>(x[i], 1, 0);
+    EXPECT_NEAR(t(xa, nullptr, Interpolation::kMonotoneCubic).derivatives()(0), dy[i], 1e-12) << "x = " << x[i];
+  }
+}
+
+TEST(TableMonotoneCubic, ExactAtTheDataHeldBeyondAndLinearDataStayLinear) {
+  const Table1D t = cubic_1d();
+  for (size_t i = 0; i < t.values().size(); ++i) {
+    EXPECT_EQ(t(t.x_axis().breakpoints[i], nullptr, Interpolation::kMonotoneCubic), t.values()[i]);
+  }
+  LookupCounter counter;
+  EXPECT_EQ(t(-3.0, &counter, Interpolation::kMonotoneCubic), 2.0);
+  EXPECT_EQ(t(9.0, &counter, Interpolation::kMonotoneCubic), 7.0);
+  EXPECT_EQ(counter.clamped, 2);
+  EXPECT_EQ(t(make_variable<AutoDiffXd>(9.0, 1, 0), nullptr, Interpolation::kMonotoneCubic).derivatives()(0), 0.0);
+  const Table1D lin("l", Axis{"x", {0.0, 1.0, 3.0, 3.5}}, {1.0, 3.0, 7.0, 8.0});  // y = 1 + 2x
+  for (double x : {0.2, 1.5, 3.2}) EXPECT_NEAR(lin(x, nullptr, Interpolation::kMonotoneCubic), 1 + 2 * x, 1e-14);
+}
+
+TEST(TableMonotoneCubic, MonotoneDataGiveAMonotoneCurveWithAContinuousSlope) {
+  // Steps that a natural cubic spline would overshoot.
+  const Table1D t("m", Axis{"x", {0, 1, 2, 3, 4, 5}}, {0.0, 0.0, 0.0, 1.0, 1.0, 1.0});
+  double last = -1.0;
+  for (double x = 0.0; x <= 5.0; x += 0.01) {
+    const double y = t(x, nullptr, Interpolation::kMonotoneCubic);
+    EXPECT_GE(y, last - 1e-15);
+    EXPECT_GE(y, 0.0);
+    EXPECT_LE(y, 1.0 + 1e-15);  // rounding of the Hermite sum
+    last = y;
+  }
+  // At each interior breakpoint the slopes of the two segments agree (C1),
+  // where linear interpolation jumps.
+  const Table1D c = cubic_1d();
+  for (double b : {1.0, 2.5, 4.0}) {
+    const double h = 1e-7;
+    auto slope = [&](double x, Interpolation m) {
+      return c(make_variable<AutoDiffXd>(x, 1, 0), nullptr, m).derivatives()(0);
+    };
+    EXPECT_NEAR(slope(b - h, Interpolation::kMonotoneCubic), slope(b + h, Interpolation::kMonotoneCubic), 1e-5);
+    EXPECT_GT(std::abs(slope(b - h, Interpolation::kLinear) - slope(b + h, Interpolation::kLinear)), 0.3);
+  }
+}
+
+Table2D cubic_2d() {
+  const std::vector<double> r{0.0, 1.0, 3.0, 4.0};
+  const std::vector<double> c{10.0, 20.0, 25.0, 40.0};
+  std::vector<double> v;
+  for (double ri : r)
+    for (double ci : c) v.push_back(std::sin(0.3 * ri) + 0.01 * std::pow(ci, 1.5) + 0.1 * ri * std::cos(ci / 7));
+  return Table2D("p2", Axis{"r", r}, Axis{"c", c}, v);
+}
+
+TEST(TableMonotoneCubic, TwoDimensionalIsTheTensorProductOfScipyPchip) {
+  const Table2D t = cubic_2d();
+  const std::vector<std::pair<double, double>> pts{{0.4, 12.0}, {2.2, 23.0}, {3.5, 33.0}, {1.0, 20.0}, {3.9, 11.0}};
+  const std::vector<double> z{0.5330570868166868, 1.497249663039117, 2.6666562343011813, 1.0939657775390565,
+                              1.292931428909849};
+  const std::vector<double> dzdr{0.2812058045864596, 0.14518453761436234, 0.12136965565900937,
+                                 0.17274760522045796, 0.13885837757410258};
+  const std::vector<double> dzdc{0.04695146194055866, 0.07955942671333815, 0.1282026493854005,
+                                 0.05814656700575682, 0.0031989417781375096};
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const auto [r, c] = pts[i];
+    EXPECT_NEAR(t(r, c, nullptr, Interpolation::kMonotoneCubic), z[i], 1e-13);
+    const AutoDiffXd ra = make_variable<AutoDiffXd>(r, 2, 0);
+    const AutoDiffXd ca = make_variable<AutoDiffXd>(c, 2, 1);
+    const AutoDiffXd za = t(ra, ca, nullptr, Interpolation::kMonotoneCubic);
+    EXPECT_NEAR(za.value(), z[i], 1e-13);
+    // scipy's derivatives are central differences (step 1e-6): about 1e-10
+    // inside a cell, 3e-8 at (1, 20), a breakpoint in both axes, where the
+    // curvature jumps.
+    EXPECT_NEAR(za.derivatives()(0), dzdr[i], 1e-7) << "r " << r << " c " << c;
+    EXPECT_NEAR(za.derivatives()(1), dzdc[i], 1e-7) << "r " << r << " c " << c;
+  }
+  // With fixed-size AD too (the qlpv builders' scalar).
+  const AutoDiffN<2> ra = make_variable<AutoDiffN<2>>(2.2, 2, 0);
+  const AutoDiffN<2> ca = make_variable<AutoDiffN<2>>(23.0, 2, 1);
+  EXPECT_NEAR(t(ra, ca, nullptr, Interpolation::kMonotoneCubic).derivatives()(1), dzdc[1], 1e-8);
+}
+
+TEST(TableBreakpoints, RecordsArgumentsOnAKinkOnlyWhenAsked) {
+  const Table2D t = cubic_2d();
+  LookupCounter quiet;
+  t(1.0, 20.0, &quiet);
+  EXPECT_TRUE(quiet.on_breakpoints.empty());
+
+  LookupCounter linear;
+  linear.record_breakpoints = true;
+  t(1.0, 22.0, &linear);
+  t(1.0 + 1e-12, 22.0, &linear);  // within 1e-9: the same hit, recorded once
+  ASSERT_EQ(linear.on_breakpoints.size(), 1u);
+  EXPECT_EQ(linear.on_breakpoints[0].table, "p2");
+  EXPECT_EQ(linear.on_breakpoints[0].axis, "r");
+  t(2.0, 25.0, &linear);
+  ASSERT_EQ(linear.on_breakpoints.size(), 2u);
+  EXPECT_EQ(linear.on_breakpoints[1].axis, "c");
+  EXPECT_EQ(linear.on_breakpoints[1].value, 25.0);
+
+  // The cubic is C1 inside: only the data's ends are kinks.
+  LookupCounter cubic;
+  cubic.record_breakpoints = true;
+  t(1.0, 25.0, &cubic, Interpolation::kMonotoneCubic);
+  EXPECT_TRUE(cubic.on_breakpoints.empty());
+  t(4.0, 25.0, &cubic, Interpolation::kMonotoneCubic);
+  ASSERT_EQ(cubic.on_breakpoints.size(), 1u);
+  EXPECT_EQ(cubic.on_breakpoints[0].axis, "r");
+}
+
+TEST(EnumNames, InterpolationNamesRoundTripAndUnknownNamesListTheAllowedOnes) {
+  EXPECT_EQ(enum_name(Interpolation::kMonotoneCubic), "monotone-cubic");
+  EXPECT_EQ(parse_enum<Interpolation>("linear"), Interpolation::kLinear);
+  try {
+    parse_enum<Interpolation>("spline");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "interpolation 'spline' is unknown (allowed: linear, monotone-cubic)");
+  }
 }
 
 }  // namespace

@@ -59,6 +59,7 @@ AeroTerms<T> aero_terms(const Aircraft& ac, const AeroOptions& opt, const AeroCo
   using units::kRadToDeg;
   const AeroTables& tb = ac.tables;
   const AircraftParams& p = ac.params;
+  const Interpolation im = opt.interpolation;
   const T alpha_w_deg = (c.alpha_rad + p.alpha_w_offset_rad) * kRadToDeg;
   const T alt_ft = c.altitude_m * kMToFt;
   const T& m = c.mach;
@@ -68,33 +69,33 @@ AeroTerms<T> aero_terms(const Aircraft& ac, const AeroOptions& opt, const AeroCo
   const T qhat = c.q_rad_s * half_chord_over_v;
   const T elevator_deg = c.elevator_rad * kRadToDeg;
   const T stabilizer_deg = c.stabilizer_rad * kRadToDeg;
-  const T k_alpha = tb.k_alpha(alpha_w_deg, zero_flap, counter);
+  const T k_alpha = tb.k_alpha(alpha_w_deg, zero_flap, counter, im);
 
   // Lift, paper eq. (23).
-  const T cl_basic = tb.cl_basic(alpha_w_deg, m, counter);
-  const T cl_q = tb.cl_q(m, alt_ft, counter) * tb.cl_q_cg_factor(xcg_pct, counter);
+  const T cl_basic = tb.cl_basic(alpha_w_deg, m, counter, im);
+  const T cl_q = tb.cl_q(m, alt_ft, counter, im) * tb.cl_q_cg_factor(xcg_pct, counter, im);
   const T cl_elevator =
-      tb.cl_elevator_inboard(m, alt_ft, counter) + tb.cl_elevator_outboard(m, alt_ft, counter);
+      tb.cl_elevator_inboard(m, alt_ft, counter, im) + tb.cl_elevator_outboard(m, alt_ft, counter, im);
   T cl_controls = k_alpha * cl_elevator * elevator_deg;
   T cl_static = cl_basic + cl_q * qhat + cl_controls;
 
   // Pitching moment about 0.25 MAC, paper eq. (25), and the alphadot damping
   // of eq. (22).
-  T cm_basic = tb.cm_basic(alpha_w_deg, zero_flap, counter);
+  T cm_basic = tb.cm_basic(alpha_w_deg, zero_flap, counter, im);
   if (opt.cm_mach_correction && tb.cm_mach_correction) {
-    cm_basic += (*tb.cm_mach_correction)(alpha_w_deg, m, counter);
+    cm_basic += (*tb.cm_mach_correction)(alpha_w_deg, m, counter, im);
   }
   if (opt.cm_mach_slope_correction && tb.cm_mach_slope_correction) {
-    cm_basic += (*tb.cm_mach_slope_correction)(m, alt_ft, counter);
+    cm_basic += (*tb.cm_mach_slope_correction)(m, alt_ft, counter, im);
   }
-  const T cm_q = tb.cm_q(m, alt_ft, counter);
-  const T cm_stabilizer = tb.cm_stabilizer(alt_ft, m, counter);
+  const T cm_q = tb.cm_q(m, alt_ft, counter, im);
+  const T cm_stabilizer = tb.cm_stabilizer(alt_ft, m, counter, im);
   const T cm_elevator =
-      tb.cm_elevator_inboard(alt_ft, m, counter) + tb.cm_elevator_outboard(alt_ft, m, counter);
+      tb.cm_elevator_inboard(alt_ft, m, counter, im) + tb.cm_elevator_outboard(alt_ft, m, counter, im);
   T cm_static = cm_basic + cm_q * qhat + k_alpha * cm_stabilizer * stabilizer_deg +
                 k_alpha * cm_elevator * elevator_deg;
-  T dcm_dalphadot = tb.cm_alphadot(m, alt_ft, counter) *
-                    tb.cm_alphadot_cg_factor(xcg_pct, counter) * half_chord_over_v;
+  T dcm_dalphadot = tb.cm_alphadot(m, alt_ft, counter, im) *
+                    tb.cm_alphadot_cg_factor(xcg_pct, counter, im) * half_chord_over_v;
   if (!opt.alpha_dot_terms) dcm_dalphadot = make_constant<T>(0.0) * m;
 
   T dcl_dalphadot = make_constant<T>(0.0) * m;
@@ -105,21 +106,21 @@ AeroTerms<T> aero_terms(const Aircraft& ac, const AeroOptions& opt, const AeroCo
     // Each term can be switched off (AeroOptions); with all on, this is the
     // published build-up, evaluated in the same order as before the switches.
     const T cl_stab = opt.stabilizer_lift
-                          ? T(k_alpha * tb.cl_stabilizer(m, alt_ft, counter) * stabilizer_deg)
+                          ? T(k_alpha * tb.cl_stabilizer(m, alt_ft, counter, im) * stabilizer_deg)
                           : T(make_constant<T>(0.0) * m);
     cl_controls += cl_stab;
     if (opt.aeroelastic_increments) {
-      cl_static += tb.cl_aeroelastic(m, alt_ft, counter) +
-                   tb.cl_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg + cl_stab;
-      cm_static += tb.cm_aeroelastic(m, alt_ft, counter) +
-                   tb.cm_alpha_aeroelastic(m, alt_ft, counter) * alpha_w_deg;
+      cl_static += tb.cl_aeroelastic(m, alt_ft, counter, im) +
+                   tb.cl_alpha_aeroelastic(m, alt_ft, counter, im) * alpha_w_deg + cl_stab;
+      cm_static += tb.cm_aeroelastic(m, alt_ft, counter, im) +
+                   tb.cm_alpha_aeroelastic(m, alt_ft, counter, im) * alpha_w_deg;
     } else {
       cl_static += cl_stab;
     }
-    if (opt.alpha_dot_terms) dcl_dalphadot = tb.cl_alphadot(m, counter) * half_chord_over_v;
+    if (opt.alpha_dot_terms) dcl_dalphadot = tb.cl_alphadot(m, counter, im) * half_chord_over_v;
     if (opt.load_factor_terms) {
-      dcl_dnz = tb.cl_nz(m, alt_ft, counter);
-      dcm_dnz = tb.cm_nz(alt_ft, m, counter);
+      dcl_dnz = tb.cl_nz(m, alt_ft, counter, im);
+      dcm_dnz = tb.cm_nz(alt_ft, m, counter, im);
     }
   }
   return {cl_static, cl_controls, dcl_dalphadot, dcl_dnz, cm_static, dcm_dalphadot, dcm_dnz};
@@ -133,13 +134,14 @@ T drag_coefficient(const Aircraft& ac, const AeroOptions& opt, const T& cl_star,
                    const T& alpha_rad, const T& stabilizer_rad, LookupCounter* counter = nullptr) {
   using units::kRadToDeg;
   const AeroTables& tb = ac.tables;
-  T cd = tb.cd_mach(cl_star, mach, counter);
+  const Interpolation im = opt.interpolation;
+  T cd = tb.cd_mach(cl_star, mach, counter, im);
   if (opt.cruise_drag_correction && tb.cd_cruise_correction) {
-    cd += (*tb.cd_cruise_correction)(cl_star, mach, counter);
+    cd += (*tb.cd_cruise_correction)(cl_star, mach, counter, im);
   }
   if (opt.model == AeroModelKind::kComplete && opt.stabilizer_drag) {
     const T alpha_w_deg = (alpha_rad + ac.params.alpha_w_offset_rad) * kRadToDeg;
-    cd += tb.cd_stabilizer(alpha_w_deg, make_constant<T>(0.0), counter) * (stabilizer_rad * kRadToDeg);
+    cd += tb.cd_stabilizer(alpha_w_deg, make_constant<T>(0.0), counter, im) * (stabilizer_rad * kRadToDeg);
   }
   return cd;
 }

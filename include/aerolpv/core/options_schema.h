@@ -2,7 +2,7 @@
 /// One description of an Options struct's fields — name, unit, allowed
 /// range and doc — from which the CLI flags (apps/aerolpv/cli_options.h), the
 /// Python classes (python/src/bind_options.h), JSON in and out
-/// (io/options_json.h) and validation all come, so that a field is described
+/// (core/options_json.h) and validation all come, so that a field is described
 /// once (Drake's `Serialize()` pattern).
 ///
 /// An Options struct lists its fields in a member template:
@@ -16,8 +16,9 @@
 ///   }
 /// \endcode
 ///
-/// Field types: `bool`, `int`, `double`, `std::string`, `std::filesystem::path`
-/// and nested structs with their own `Serialize`. A field that has no textual
+/// Field types: `bool`, `int`, `double`, `std::string`, `std::filesystem::path`,
+/// enums with a name table (core/enum_names.h; text form the enum's name) and
+/// nested structs with their own `Serialize`. A field that has no textual
 /// form (a callable, a basis) is simply not listed. `validate_options` checks
 /// every range and throws an InputError naming the field
 /// (`synthesis.backoff = -1 is outside [0, 10]`).
@@ -33,6 +34,7 @@
 
 #include <fmt/format.h>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/error.h"
 
 namespace aerolpv {

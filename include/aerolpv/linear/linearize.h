@@ -57,6 +57,11 @@ struct LinearModel {
   std::optional<TrimResult> trim;
   /// Table lookups outside the data range at (x0, u0) (values held: extrapolated).
   long clamped_lookups = 0;
+  /// Table arguments that sit on a breakpoint where the table's derivative
+  /// has a kink (every breakpoint with linear interpolation, the data's ends
+  /// with the monotone cubic): there A and B hold the one-sided slope of the
+  /// segment the lookup picked, and a nearby point can differ by the jump.
+  std::vector<BreakpointHit> on_breakpoints;
 
   /// Machine names and SI units of the states and inputs, in index order.
   static const std::array<std::string_view, kNumStates>& state_names() { return kStateNames; }
@@ -78,7 +83,8 @@ struct LinearModel {
   /// JSON object: `"A"` (5 rows of 5), `"B"` (5 rows of 3), `"states"`,
   /// `"inputs"` (names), `"units"` ({"states": [...], "inputs": [...]}),
   /// `"x0"`, `"u0"`, `"xdot0"` (arrays, SI), `"eigenvalues"` ([{"re","im"}]),
-  /// `"modes"` (modes.h), `"clamped_lookups"` and `"trim"` (TrimResult JSON or
+  /// `"modes"` (modes.h), `"clamped_lookups"`, `"on_breakpoints"`
+  /// ([{"table", "axis", "value"}]) and `"trim"` (TrimResult JSON or
   /// null). Non-finite numbers are written as null.
   nlohmann::json to_json() const;
 };

@@ -140,6 +140,9 @@ struct StabilityDerivatives {
   FourStateModes four_state_modes;  ///< of body.four_state_a() (same in either axes)
   std::optional<TrimResult> trim;   ///< the trim the point came from (trim overload only)
   long clamped_lookups = 0;         ///< table lookups held at a table's end
+  /// Table arguments on a breakpoint where the derivative has a kink
+  /// (tables/table.h): the derivatives there are one-sided.
+  std::vector<BreakpointHit> on_breakpoints;
 
   /// JSON object (SI; names as the fields, non-finite numbers as null).
   nlohmann::json to_json() const;

@@ -1,35 +1,79 @@
 /// @file
-/// Lookup tables of aircraft data: 1-D linear and 2-D bilinear interpolation,
-/// clamped at the ends as the source data (JSBSim, Hanke) intends, usable with
-/// any scalar type (double or AD).
+/// Lookup tables of aircraft data: 1-D and 2-D interpolation, linear
+/// (the default, as the source data, JSBSim and the paper use it) or monotone
+/// cubic per axis, clamped at the ends as the source data (JSBSim, Hanke)
+/// intends, usable with any scalar type (double or AD).
 ///
 /// The segment is chosen from the value of the argument, and the
 /// interpolation is done in the scalar type, so AD derivatives are exact
 /// inside a segment. Linear interpolation has derivative kinks at
-/// breakpoints; beyond the ends the value is held and the derivative is zero.
+/// breakpoints; the monotone cubic (Fritsch-Carlson "PCHIP", the slopes of
+/// scipy's PchipInterpolator and MATLAB's pchip) is continuously
+/// differentiable, passes through the data and adds no extremum the data do
+/// not have; in 2-D it is the tensor product (columns first, then rows).
+/// Beyond the ends the value is held and the derivative is zero with either.
 /// Every lookup outside the data range is counted in a `LookupCounter` when
-/// one is given (clamping is never silent).
+/// one is given (clamping is never silent), and the counter can also record
+/// every lookup that sits on a breakpoint where the derivative has a kink.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/scalar.h"
 
 namespace aerolpv {
 
+/// How a table interpolates between its breakpoints.
+enum class Interpolation {
+  kLinear,         ///< piecewise linear per axis (bilinear in 2-D): the data's and the paper's
+  kMonotoneCubic,  ///< Fritsch-Carlson monotone cubic Hermite per axis (C1, no overshoot)
+};
+
+template <>
+struct EnumNames<Interpolation> {
+  static constexpr std::string_view kWhat = "interpolation";
+  static constexpr std::array<std::pair<Interpolation, std::string_view>, 2> kNames{
+      {{Interpolation::kLinear, "linear"}, {Interpolation::kMonotoneCubic, "monotone-cubic"}}};
+};
+
+/// A lookup whose argument sits on a breakpoint at which the table's
+/// derivative is not defined (every breakpoint with linear interpolation,
+/// the two ends with the cubic): an AD Jacobian there is one-sided.
+struct BreakpointHit {
+  std::string table;
+  std::string axis;  ///< the axis name, with its unit (e.g. `mach`, `alpha_w_deg`)
+  double value;
+};
+
 /// Counts lookups that fell outside a table's breakpoints. One per evaluation
-/// context (a simulation, a trim), never shared between threads.
+/// context (a simulation, a trim), never shared between threads. With
+/// `record_breakpoints` set it also lists the distinct (table, axis) pairs
+/// whose argument sat on a breakpoint (within 1e-9 relative), which a
+/// linearisation reports. With AD scalars only arguments that vary (a
+/// non-zero derivative) are recorded; record from the AD evaluation.
 struct LookupCounter {
   long clamped = 0;
   std::string first_table;  ///< name of the first table that clamped
+  bool record_breakpoints = false;
+  std::vector<BreakpointHit> on_breakpoints;
 
   void record(const std::string& table_name) {
     if (clamped == 0) first_table = table_name;
     ++clamped;
+  }
+  void record_breakpoint(const std::string& table_name, const std::string& axis_name, double value) {
+    for (const BreakpointHit& h : on_breakpoints) {
+      if (h.table == table_name && h.axis == axis_name) return;
+    }
+    on_breakpoints.push_back({table_name, axis_name, value});
   }
 };
 
@@ -58,9 +102,31 @@ struct Axis {
     const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), x);
     return {static_cast<int>(it - breakpoints.begin()) - 1, false, false};
   }
+
+  /// Whether x sits on a breakpoint at which `method`'s derivative has a
+  /// kink (within 1e-9 relative): any breakpoint for linear, the ends for
+  /// the monotone cubic.
+  bool on_kink(double x, Interpolation method) const {
+    auto near = [x](double b) { return std::abs(x - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+    if (breakpoints.empty()) return false;
+    if (method == Interpolation::kMonotoneCubic) return near(breakpoints.front()) || near(breakpoints.back());
+    return std::any_of(breakpoints.begin(), breakpoints.end(), near);
+  }
 };
 
 namespace detail {
+/// Whether an argument varies with what is being differentiated: always for
+/// a double (nothing is known), for an AD scalar when a derivative is non-zero
+/// (a constant argument, like the flap angle held at 0, has no kink to report).
+template <class T>
+bool varies(const T& x) {
+  if constexpr (is_autodiff_v<T>) {
+    return x.derivatives().size() > 0 && !x.derivatives().isZero(0.0);
+  } else {
+    return true;
+  }
+}
+
 /// Interpolation weight t in [0, 1] within segment s (0 or 1 when clamped).
 template <class T>
 T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
@@ -102,6 +168,59 @@ T lerp(const A& a, const A& b, const T& t) {
     return r;
   }
 }
+
+/// Monotone (Fritsch-Carlson) slope at node k of the data y(0..n-1) on the
+/// breakpoints x, exactly as scipy.interpolate.PchipInterpolator: zero where
+/// the neighbouring secants differ in sign or one is zero, else their
+/// weighted harmonic mean; at the ends the three-point formula, set to zero
+/// if its sign differs from the end secant and limited to 3 times that
+/// secant where the secants change sign. Two nodes: the secant. `y(k)` may
+/// be double or an AD scalar (the 2-D case, where the row values depend on
+/// the column argument).
+template <class Y>
+auto pchip_slope(const std::vector<double>& x, int n, int k, const Y& y) {
+  using V = std::decay_t<decltype(y(0))>;
+  auto secant = [&](int j) -> V { return V((y(j + 1) - y(j)) / (x[static_cast<size_t>(j) + 1] - x[static_cast<size_t>(j)])); };
+  auto h = [&](int j) { return x[static_cast<size_t>(j) + 1] - x[static_cast<size_t>(j)]; };
+  auto sign = [](double v) { return (v > 0.0) - (v < 0.0); };
+  if (n == 2) return secant(0);
+  auto edge = [&](double h0, double h1, const V& m0, const V& m1) -> V {
+    V d = V(((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1));
+    if (sign(value_of(d)) != sign(value_of(m0))) return V(m0 * 0.0);
+    if (sign(value_of(m0)) != sign(value_of(m1)) && std::abs(value_of(d)) > 3.0 * std::abs(value_of(m0))) {
+      return V(3.0 * m0);
+    }
+    return d;
+  };
+  if (k == 0) return edge(h(0), h(1), secant(0), secant(1));
+  if (k == n - 1) return edge(h(n - 2), h(n - 3), secant(n - 2), secant(n - 3));
+  const V m0 = secant(k - 1);
+  const V m1 = secant(k);
+  if (value_of(m0) * value_of(m1) <= 0.0) return V(m0 * 0.0);
+  const double w1 = 2.0 * h(k) + h(k - 1);
+  const double w2 = h(k) + 2.0 * h(k - 1);
+  return V((w1 + w2) / (w1 / m0 + w2 / m1));
+}
+
+/// The monotone cubic on segment [x_i, x_i+1] at weight t (segment_weight):
+/// the cubic Hermite of the end values and their pchip_slope. Exact at
+/// t = 0 and t = 1 (the data), so held ends return the data.
+template <class Y, class T>
+T cubic_segment(const std::vector<double>& x, int n, int i, const Y& y, const T& t) {
+  using V = std::decay_t<decltype(y(0))>;
+  if (n < 2) return T(t * 0.0 + y(0));
+  const V y0 = y(i);
+  const V y1 = y(i + 1);
+  const V d0 = pchip_slope(x, n, i, y);
+  const V d1 = pchip_slope(x, n, i + 1, y);
+  const double hx = x[static_cast<size_t>(i) + 1] - x[static_cast<size_t>(i)];
+  const T s = T(1.0 - t);
+  const T h00 = T((1.0 + 2.0 * t) * s * s);
+  const T h10 = T(t * s * s);
+  const T h01 = T(t * t * (3.0 - 2.0 * t));
+  const T h11 = T(t * t * (t - 1.0));
+  return T(h00 * y0 + h10 * (hx * d0) + h01 * y1 + h11 * (hx * d1));
+}
 }  // namespace detail
 
 /// y(x): piecewise-linear, held constant beyond the ends.
@@ -116,11 +235,22 @@ class Table1D {
   const std::vector<double>& values() const { return values_; }
 
   template <class T>
-  T operator()(const T& x, LookupCounter* counter = nullptr) const {
+  T operator()(const T& x, LookupCounter* counter = nullptr,
+               Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment s = x_.find(value_of(x));
-    if (counter && (s.below || s.above)) counter->record(name_);
+    if (counter) {
+      if (s.below || s.above) counter->record(name_);
+      if (counter->record_breakpoints && detail::varies(x) && x_.on_kink(value_of(x), method)) {
+        counter->record_breakpoint(name_, x_.name, value_of(x));
+      }
+    }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
     const T t = detail::segment_weight(x_, s, x);
+    if (method == Interpolation::kMonotoneCubic) {
+      const int n = static_cast<int>(values_.size());
+      return detail::cubic_segment(x_.breakpoints, n, s.index,
+                                   [this](int k) { return values_[static_cast<size_t>(k)]; }, t);
+    }
     const double y0 = values_[static_cast<size_t>(s.index)];
     const double y1 = values_[static_cast<size_t>(s.index) + 1];
     return detail::lerp(y0, y1, t);
@@ -149,12 +279,24 @@ class Table2D {
   double at(size_t i, size_t j) const { return values_[i * cols_.breakpoints.size() + j]; }
 
   template <class T>
-  T operator()(const T& r, const T& c, LookupCounter* counter = nullptr) const {
+  T operator()(const T& r, const T& c, LookupCounter* counter = nullptr,
+               Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment sr = rows_.find(value_of(r));
     const Axis::Segment sc = cols_.find(value_of(c));
-    if (counter && (sr.below || sr.above || sc.below || sc.above)) counter->record(name_);
+    if (counter) {
+      if (sr.below || sr.above || sc.below || sc.above) counter->record(name_);
+      if (counter->record_breakpoints) {
+        if (detail::varies(r) && rows_.on_kink(value_of(r), method)) {
+          counter->record_breakpoint(name_, rows_.name, value_of(r));
+        }
+        if (detail::varies(c) && cols_.on_kink(value_of(c), method)) {
+          counter->record_breakpoint(name_, cols_.name, value_of(c));
+        }
+      }
+    }
     const T tr = detail::segment_weight(rows_, sr, r);
     const T tc = detail::segment_weight(cols_, sc, c);
+    if (method == Interpolation::kMonotoneCubic) return cubic(sr.index, sc.index, tr, tc);
     const size_t i0 = static_cast<size_t>(sr.index);
     const size_t j0 = static_cast<size_t>(sc.index);
     const size_t i1 = rows_.breakpoints.size() > 1 ? i0 + 1 : i0;
@@ -166,6 +308,25 @@ class Table2D {
   }
 
  private:
+  /// Tensor-product monotone cubic: along the columns in each of the (at
+  /// most four) rows the row segment's slopes need, then along the rows.
+  template <class T>
+  T cubic(int i, int j, const T& tr, const T& tc) const {
+    const int nr = static_cast<int>(rows_.breakpoints.size());
+    const int nc = static_cast<int>(cols_.breakpoints.size());
+    const int lo = std::max(0, i - 1);
+    const int hi = std::min(nr - 1, i + 2);
+    std::array<T, 4> along_cols;
+    for (int k = lo; k <= hi; ++k) {
+      along_cols[static_cast<size_t>(k - lo)] = detail::cubic_segment(
+          cols_.breakpoints, nc, j,
+          [this, k](int jj) { return at(static_cast<size_t>(k), static_cast<size_t>(jj)); }, tc);
+    }
+    return detail::cubic_segment(rows_.breakpoints, nr, i,
+                                 [&along_cols, lo](int k) -> const T& { return along_cols[static_cast<size_t>(k - lo)]; },
+                                 tr);
+  }
+
   std::string name_;
   Axis rows_;
   Axis cols_;

@@ -35,6 +35,8 @@ class OptionsJsonWriter {
       (*out_)[key] = f.value->string();
     } else if constexpr (std::is_floating_point_v<T>) {
       (*out_)[key] = json_number(*f.value);
+    } else if constexpr (NamedEnum<T>) {
+      (*out_)[key] = std::string(enum_name(*f.value));
     } else {
       (*out_)[key] = *f.value;
     }
@@ -76,6 +78,17 @@ class OptionsJsonReader {
     } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
       if (!v.is_string()) fail(path, v, "a file name (string)");
       *f.value = v.get<std::string>();
+    } else if constexpr (NamedEnum<T>) {
+      const std::string allowed = fmt::format("one of {}", enum_choices<T>());
+      if (!v.is_string()) fail(path, v, allowed);
+      bool found = false;
+      for (const auto& [value, name] : EnumNames<T>::kNames) {
+        if (name == v.get<std::string>()) {
+          *f.value = value;
+          found = true;
+        }
+      }
+      if (!found) fail(path, v, allowed);
     } else {
       static_assert(std::is_same_v<T, std::string>, "unsupported option field type");
       if (!v.is_string()) fail(path, v, "a string");

@@ -135,7 +135,10 @@ void print(const Row& r) {
       "| {} | {:.0f} | {:.2f} | {} | {} | {} / {} | {} | {} | {} / {} | {:.3f} / {:.3f} | {:.2f} / {:.2f} |\n", r.fc.fc,
       r.fc.h_ft, r.fc.mach, mode_text(psp, 3), mode_text(sp, 3), pct(sp.natural_frequency_rad_s, psp.natural_frequency_rad_s),
       pct(sp.damping_ratio, psp.damping_ratio), mode_text(pph, 4), mode_text(ph, 4),
-      pct(ph.natural_frequency_rad_s, pph.natural_frequency_rad_s), pct(ph.damping_ratio, pph.damping_ratio),
+      // A phugoid split into real roots has no frequency or damping to compare
+      // (modes.h reports sqrt(-l1 l2) for opposite signs; not a pair's omega_n).
+      ph.oscillatory ? pct(ph.natural_frequency_rad_s, pph.natural_frequency_rad_s) : "-",
+      ph.oscillatory ? pct(ph.damping_ratio, pph.damping_ratio) : "-",
       r.cm_alpha_published, r.model.cm.alpha, r.fc.alpha_deg, r.alpha_deg);
 }
 

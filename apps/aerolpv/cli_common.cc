@@ -24,7 +24,7 @@ void AircraftOptions::add_to(CLI::App* app) {
   app->add_option("--data-dir", data_dir,
                   "Data directory holding b747/aircraft.json (default: built-in; or env AEROLPV_DATA_DIR)");
   aero_flag = app->add_option("--aero", aero, "Aerodynamic model: reduced (paper eqs. 23-26) or complete (Hanke build-up)")
-      ->check(CLI::IsMember({"reduced", "complete"}));
+      ->check(CLI::IsMember(enum_name_list<AeroModelKind>()));
   app->add_flag("--drag-correction", drag_correction,
                 "Apply the CR-2144 Fig. IX-6 cruise drag correction (docs/data.md)");
   app->add_flag("--cm-correction", cm_correction,
@@ -39,12 +39,10 @@ void AircraftOptions::add_to(CLI::App* app) {
   app->add_flag("--cr2144", cr2144,
                 "The CR-2144 configuration: the same as --aero complete --drag-correction --cm-correction "
                 "--cm-mach-slope-correction --no-load-factor (docs/validation.md, Dynamics)");
-  std::vector<std::string> methods;
-  for (const auto& entry : EnumNames<Interpolation>::kNames) methods.emplace_back(entry.second);
   app->add_option("--interpolation", interpolation,
                   "How the aerodynamic tables interpolate: linear (the data's and the paper's, default) or "
                   "monotone-cubic (C1, no breakpoint kinks in Jacobians; docs/validation.md)")
-      ->check(CLI::IsMember(methods));
+      ->check(CLI::IsMember(enum_name_list<Interpolation>()));
   app->add_option("--mass-kg", mass_kg, "Aircraft mass, kg (default: data set)");
   app->add_option("--iyy-kg-m2", iyy_kg_m2, "Pitch moment of inertia, kg m^2 (default: data set)");
   app->add_option("--xcg", xcg_mac, "Centre of gravity, fraction of MAC (default: data set)");

@@ -58,7 +58,7 @@ Command register_compare(CLI::App& app) {
   sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second (the error index grid)")
       ->capture_default_str();
   sub->add_option("--integrator", args->integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
-      ->check(CLI::IsMember({"dopri5", "rk4"}));
+      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()));
   sub->add_option("--rtol", args->sim.rtol, "DOPRI5 relative tolerance")->capture_default_str();
   sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
   sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
@@ -72,7 +72,7 @@ Command register_compare(CLI::App& app) {
   sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
   sub->add_option("--on-trim-failure", args->on_trim_failure,
                   "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
-      ->check(CLI::IsMember({"stop", "continue"}))
+      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "Models simulated in parallel (0 = all cores)")->capture_default_str();
   sub->add_option("--out-dir", args->out_dir, "Also write one CSV per run, <dir>/<model>.csv (atomically)");

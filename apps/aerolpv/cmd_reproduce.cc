@@ -72,7 +72,7 @@ Command register_reproduce(CLI::App& app) {
   sub->add_option("--on-trim-failure", args->on_trim_failure,
                   "Re-trimming models (State Transformation, Jacobian) where the trim fails: continue (the paper's "
                   "State Transformation runs) or stop (its Jacobian run)")
-      ->check(CLI::IsMember({"stop", "continue"}))
+      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))
       ->capture_default_str();
   sub->add_option("--models", args->models,
                   "The three quasi-LPV models of Figs. 3-8 and Table 3, comma-separated (State Transformation, "

@@ -66,7 +66,7 @@ Command register_simulate(CLI::App& app) {
   sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second")->capture_default_str();
   sub->add_option("--out", args->out, "CSV file to write (written atomically)")->required();
   sub->add_option("--integrator", args->integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
-      ->check(CLI::IsMember({"dopri5", "rk4"}));
+      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()));
   sub->add_option("--rtol", args->sim.rtol, "DOPRI5 relative tolerance")->capture_default_str();
   sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
   sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
@@ -84,7 +84,7 @@ Command register_simulate(CLI::App& app) {
   sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
   sub->add_option("--on-trim-failure", args->on_trim_failure,
                   "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
-      ->check(CLI::IsMember({"stop", "continue"}))->capture_default_str();
+      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))->capture_default_str();
 
   auto run = [args, ta, tv, th]() {
     if (ta->count() == 0) args->trim_alpha_deg = args->point.alpha_deg;

@@ -27,7 +27,7 @@ void TrimPointOptions::add_to(CLI::App* app, const std::string& command) {
   app->add_option("--load-factor", load_factor, "Normal load factor n, g (pull-up)");
   rate_ = app->add_option("--pitch-rate", pitch_rate_deg_s, "Pitch rate, deg/s (pull-up; instead of --load-factor)");
   app->add_option("--fixed", fixed, "Pitch effector held fixed in alpha-free modes: elevator or stabilizer")
-      ->check(CLI::IsMember({"elevator", "stabilizer"}));
+      ->check(CLI::IsMember(enum_name_list<FixedEffector>()));
   app->add_option("--fixed-value", fixed_deg, "Value of the fixed effector, deg");
 }
 

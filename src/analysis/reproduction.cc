@@ -175,15 +175,7 @@ bool ReproductionOptions::selected(std::string_view id) const {
   return experiments.empty() || std::find(experiments.begin(), experiments.end(), id) != experiments.end();
 }
 
-std::string_view to_string(ExperimentStatus status) {
-  switch (status) {
-    case ExperimentStatus::kOk: return "ok";
-    case ExperimentStatus::kPartial: return "partial";
-    case ExperimentStatus::kFailed: return "failed";
-    case ExperimentStatus::kSkipped: return "skipped";
-  }
-  return "unknown";
-}
+std::string_view to_string(ExperimentStatus status) { return enum_name(status); }
 
 const ReproductionRun* ReproductionResult::run(const std::string& key) const {
   const auto it = runs.find(key);

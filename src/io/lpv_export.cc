@@ -205,27 +205,9 @@ std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.17g
 
 // ------------------------------------------------------------------ formats
 
-std::string_view to_string(LpvExportFormat format) {
-  switch (format) {
-    case LpvExportFormat::kMat5:
-      return "mat";
-    case LpvExportFormat::kMat73:
-      return "mat73";
-    case LpvExportFormat::kJson:
-      return "json";
-    case LpvExportFormat::kCsv:
-      return "csv";
-  }
-  return "unknown";
-}
+std::string_view to_string(LpvExportFormat format) { return enum_name(format); }
 
-LpvExportFormat parse_lpv_export_format(std::string_view name) {
-  if (name == "mat" || name == "mat5" || name == "v5") return LpvExportFormat::kMat5;
-  if (name == "mat73" || name == "v7.3") return LpvExportFormat::kMat73;
-  if (name == "json") return LpvExportFormat::kJson;
-  if (name == "csv") return LpvExportFormat::kCsv;
-  throw InputError(fmt::format("export format '{}' is unknown (allowed: mat, mat73, json, csv)", name));
-}
+LpvExportFormat parse_lpv_export_format(std::string_view name) { return parse_enum<LpvExportFormat>(name); }
 
 LpvExportFormat lpv_export_format_for_path(const fs::path& path) {
   const std::string ext = path.extension().string();

@@ -79,17 +79,7 @@ std::string format_eigenvalue(const Complex& l) {
 
 }  // namespace
 
-std::string_view to_string(ModeKind kind) {
-  switch (kind) {
-    case ModeKind::kShortPeriod:
-      return "short_period";
-    case ModeKind::kPhugoid:
-      return "phugoid";
-    case ModeKind::kHeight:
-      return "height";
-  }
-  return "unknown";
-}
+std::string_view to_string(ModeKind kind) { return enum_name(kind); }
 
 std::string ModeInfo::describe() const {
   if (!found) return fmt::format("{}: not identified", to_string(kind));

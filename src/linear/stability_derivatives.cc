@@ -190,7 +190,7 @@ Eigen::Matrix4d four_state_rate_coupling(const DimensionalDerivatives& d) {
 
 }  // namespace
 
-std::string_view to_string(DerivativeAxes axes) { return axes == DerivativeAxes::kBody ? "body" : "stability"; }
+std::string_view to_string(DerivativeAxes axes) { return enum_name(axes); }
 
 Eigen::Matrix4d DimensionalDerivatives::four_state_a() const {
   const double g = units::kStandardGravity;

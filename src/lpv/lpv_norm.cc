@@ -23,15 +23,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-std::string_view to_string(LpvNormStatus status) {
-  switch (status) {
-    case LpvNormStatus::kBounded: return "bounded";
-    case LpvNormStatus::kUnstableNode: return "unstable_node";
-    case LpvNormStatus::kInfeasible: return "infeasible";
-    case LpvNormStatus::kSolverFailure: return "solver_failure";
-  }
-  return "unknown";
-}
+std::string_view to_string(LpvNormStatus status) { return enum_name(status); }
 
 std::vector<NodeAnalysis> analyse_nodes(const GriddedLpvSystem& system) {
   std::vector<NodeAnalysis> out;

@@ -13,14 +13,7 @@
 
 namespace aerolpv::lpv {
 
-std::string_view to_string(LpvSimulationStatus status) {
-  switch (status) {
-    case LpvSimulationStatus::kCompleted: return "completed";
-    case LpvSimulationStatus::kStoppedOnViolation: return "stopped_on_violation";
-    case LpvSimulationStatus::kIntegratorFailure: return "integrator_failure";
-  }
-  return "unknown";
-}
+std::string_view to_string(LpvSimulationStatus status) { return enum_name(status); }
 
 lti::StateSpace interpolate(const GriddedLpvSystem& system, const Eigen::VectorXd& point, bool* outside,
                             bool* masked) {

@@ -126,9 +126,7 @@ ControllerKind parse_controller(const json& j, const std::string& where) {
 
 }  // namespace
 
-std::string_view to_string(ControllerKind kind) {
-  return kind == ControllerKind::kStateFeedback ? "state_feedback" : "output_feedback";
-}
+std::string_view to_string(ControllerKind kind) { return enum_name(kind); }
 
 SynthesisProblem synthesis_problem_from_json(const json& j, const fs::path& base_dir, const std::string& context) {
   if (!j.is_object()) throw InputError(fmt::format("{}: a synthesis problem is a JSON object", context));

@@ -9,15 +9,7 @@
 
 namespace aerolpv::lpv {
 
-std::string_view to_string(SynthesisStatus status) {
-  switch (status) {
-    case SynthesisStatus::kVerified: return "verified";
-    case SynthesisStatus::kNotVerified: return "not_verified";
-    case SynthesisStatus::kInfeasible: return "infeasible";
-    case SynthesisStatus::kSolverFailure: return "solver_failure";
-  }
-  return "unknown";
-}
+std::string_view to_string(SynthesisStatus status) { return enum_name(status); }
 
 std::string SynthesisResult::BriefReport() const {
   return fmt::format("LPV synthesis ({}): {}, gamma {:.6g} (optimum {:.6g}), worst nodal closed-loop "

@@ -30,15 +30,9 @@ std::string describe_point(const Eigen::Vector3d& z, size_t p, const std::array<
 
 }  // namespace
 
-std::string_view to_string(DecompositionMethod method) {
-  return method == DecompositionMethod::kPerPoint ? "per-point" : "global";
-}
+std::string_view to_string(DecompositionMethod method) { return enum_name(method); }
 
-DecompositionMethod parse_decomposition_method(std::string_view text) {
-  if (text == "per-point") return DecompositionMethod::kPerPoint;
-  if (text == "global") return DecompositionMethod::kGlobal;
-  throw InputError(fmt::format("decomposition method '{}' is not one of: per-point, global", text));
-}
+DecompositionMethod parse_decomposition_method(std::string_view text) { return parse_enum<DecompositionMethod>(text); }
 
 void FunctionDecompositionOptions::Validate() const {
   SchedulingGrid{alpha_rad, speed_m_s, altitude_m}.Validate("FunctionDecompositionOptions");

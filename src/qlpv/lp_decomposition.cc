@@ -622,17 +622,7 @@ std::string format_vector(const Eigen::VectorXd& v) {
 
 // ------------------------------------------------------------------ status
 
-std::string_view to_string(LpStatus status) {
-  switch (status) {
-    case LpStatus::Optimal: return "Optimal";
-    case LpStatus::Degenerate: return "Degenerate";
-    case LpStatus::Infeasible: return "Infeasible";
-    case LpStatus::Unbounded: return "Unbounded";
-    case LpStatus::IterationLimit: return "IterationLimit";
-    case LpStatus::SolverError: return "SolverError";
-  }
-  return "Unknown";
-}
+std::string_view to_string(LpStatus status) { return enum_name(status); }
 
 // ------------------------------------------------------------------ options
 

@@ -109,20 +109,11 @@ QlpvFormDrag qlpv_form_drag(const Aircraft& ac, const AeroOptions& opt, const St
 ModelJacobians qlpv_form_jacobians(const Aircraft& ac, const AeroOptions& opt,
                                    const StateVectord& x, const InputVectord& u, double theta_eq,
                                    double q_eq, LookupCounter* counter) {
-  constexpr int kN = kNumStates + kNumInputs;
-  using Ad = AutoDiffN<kN>;
-  StateVector<Ad> xa;
-  InputVector<Ad> ua;
-  for (int i = 0; i < kNumStates; ++i) xa(i) = make_variable<Ad>(x(i), kN, i);
-  for (int j = 0; j < kNumInputs; ++j) ua(j) = make_variable<Ad>(u(j), kN, kNumStates + j);
-  const StateVector<Ad> f = qlpv_form_derivatives<Ad>(ac, opt, xa, ua, theta_eq, q_eq, counter);
-  ModelJacobians out;
-  for (int i = 0; i < kNumStates; ++i) {
-    out.xdot(i) = f(i).value();
-    out.a.row(i) = f(i).derivatives().head<kNumStates>().transpose();
-    out.b.row(i) = f(i).derivatives().tail<kNumInputs>().transpose();
-  }
-  return out;
+  return jacobians_of(
+      [&](const StateVector<JacobianAd>& xa, const InputVector<JacobianAd>& ua) {
+        return qlpv_form_derivatives<JacobianAd>(ac, opt, xa, ua, theta_eq, q_eq, counter);
+      },
+      x, u);
 }
 
 QlpvFormMatrices qlpv_form_matrices(const Aircraft& ac, const AeroOptions& opt,

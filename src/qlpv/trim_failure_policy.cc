@@ -11,26 +11,13 @@
 
 namespace aerolpv {
 
-std::string_view to_string(TrimFailurePolicy policy) {
-  return policy == TrimFailurePolicy::kStop ? "stop" : "continue";
-}
+std::string_view to_string(TrimFailurePolicy policy) { return enum_name(policy); }
 
-TrimFailurePolicy parse_trim_failure_policy(std::string_view text) {
-  if (text == "stop") return TrimFailurePolicy::kStop;
-  if (text == "continue") return TrimFailurePolicy::kContinue;
-  throw InputError(fmt::format("trim failure policy '{}' is not one of: stop, continue", text));
-}
+TrimFailurePolicy parse_trim_failure_policy(std::string_view text) { return parse_enum<TrimFailurePolicy>(text); }
 
-std::string_view to_string(TrimFailureCriterion criterion) {
-  return criterion == TrimFailureCriterion::kNotAcceptable ? "unacceptable" : "unconverged";
-}
+std::string_view to_string(TrimFailureCriterion criterion) { return enum_name(criterion); }
 
-TrimFailureCriterion parse_trim_failure_criterion(std::string_view text) {
-  if (text == "unacceptable") return TrimFailureCriterion::kNotAcceptable;
-  if (text == "unconverged") return TrimFailureCriterion::kNotConverged;
-  throw InputError(
-      fmt::format("trim failure criterion '{}' is not one of: unacceptable, unconverged", text));
-}
+TrimFailureCriterion parse_trim_failure_criterion(std::string_view text) { return parse_enum<TrimFailureCriterion>(text); }
 
 void RetrimOptions::Validate() const { trim.Validate(); }
 

@@ -20,18 +20,7 @@ extern "C" {
 
 namespace aerolpv::sdp {
 
-std::string_view to_string(SdpStatus status) {
-  switch (status) {
-    case SdpStatus::kOptimal: return "optimal";
-    case SdpStatus::kFeasible: return "feasible";
-    case SdpStatus::kInfeasible: return "infeasible";
-    case SdpStatus::kUnbounded: return "unbounded";
-    case SdpStatus::kNumericalFailure: return "numerical_failure";
-    case SdpStatus::kIterationLimit: return "iteration_limit";
-    case SdpStatus::kNotSolved: return "not_solved";
-  }
-  return "unknown";
-}
+std::string_view to_string(SdpStatus status) { return enum_name(status); }
 
 namespace {
 

@@ -7,17 +7,7 @@
 
 namespace aerolpv {
 
-std::string_view to_string(Dopri5Status status) {
-  switch (status) {
-    case Dopri5Status::kOk:
-      return "ok";
-    case Dopri5Status::kStepSizeCollapse:
-      return "step_size_collapse";
-    case Dopri5Status::kNonFinite:
-      return "non_finite";
-  }
-  return "unknown";
-}
+std::string_view to_string(Dopri5Status status) { return enum_name(status); }
 
 void Dopri5Options::Validate() const {
   require_in_range("Dopri5Options::rtol", rtol, 1e-14, 1.0);

@@ -4,15 +4,7 @@
 
 namespace aerolpv {
 
-std::string_view to_string(Rk4Status status) {
-  switch (status) {
-    case Rk4Status::kOk:
-      return "ok";
-    case Rk4Status::kNonFinite:
-      return "non_finite";
-  }
-  return "unknown";
-}
+std::string_view to_string(Rk4Status status) { return enum_name(status); }
 
 void Rk4Options::Validate() const { require_positive("Rk4Options::step_s", step_s, "s"); }
 

@@ -13,37 +13,11 @@
 
 namespace aerolpv {
 
-std::string_view to_string(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::kDopri5:
-      return "dopri5";
-    case IntegratorKind::kRk4:
-      return "rk4";
-  }
-  return "unknown";
-}
+std::string_view to_string(IntegratorKind kind) { return enum_name(kind); }
 
-IntegratorKind parse_integrator_kind(std::string_view name) {
-  if (name == "dopri5") return IntegratorKind::kDopri5;
-  if (name == "rk4") return IntegratorKind::kRk4;
-  throw InputError(fmt::format("integrator '{}' is unknown (allowed: dopri5, rk4)", name));
-}
+IntegratorKind parse_integrator_kind(std::string_view name) { return parse_enum<IntegratorKind>(name); }
 
-std::string_view to_string(SimulationStatus status) {
-  switch (status) {
-    case SimulationStatus::kCompleted:
-      return "completed";
-    case SimulationStatus::kStoppedByModel:
-      return "stopped_by_model";
-    case SimulationStatus::kStepSizeCollapse:
-      return "step_size_collapse";
-    case SimulationStatus::kNonFiniteState:
-      return "non_finite_state";
-    case SimulationStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
+std::string_view to_string(SimulationStatus status) { return enum_name(status); }
 
 void SimulationOptions::Validate() const {
   if (integrator != IntegratorKind::kDopri5 && integrator != IntegratorKind::kRk4) {
@@ -237,8 +211,7 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
   return out;
 }
 
-template <class Counters>
-void copy_counters(const Counters& c, SimulationSummary& s) {
+void copy_counters(const IntegratorCounters& c, SimulationSummary& s) {
   s.accepted_steps = c.accepted_steps;
   s.rejected_steps = c.rejected_steps;
   s.rhs_evaluations = c.rhs_evaluations;

@@ -102,23 +102,9 @@ TrimResult solve_alpha_free(const Aircraft& ac, const AeroOptions& aero, double 
 
 }  // namespace
 
-std::string_view to_string(TrimMode mode) {
-  switch (mode) {
-    case TrimMode::kPaper:
-      return "paper";
-    case TrimMode::kConventional:
-      return "conventional";
-    case TrimMode::kClimb:
-      return "climb";
-    case TrimMode::kPullUp:
-      return "pull-up";
-  }
-  return "unknown";
-}
+std::string_view to_string(TrimMode mode) { return enum_name(mode); }
 
-std::string_view to_string(FixedEffector effector) {
-  return effector == FixedEffector::kElevator ? "elevator" : "stabilizer";
-}
+std::string_view to_string(FixedEffector effector) { return enum_name(effector); }
 
 double pull_up_pitch_rate(double load_factor, double speed_m_s, double gamma_rad) {
   return units::kStandardGravity * (load_factor - std::cos(gamma_rad)) / speed_m_s;

@@ -65,29 +65,7 @@ std::string num_or_empty(double v, const char* fmt_spec) {
 
 }  // namespace
 
-std::string_view to_string(TrimMapReason reason) {
-  switch (reason) {
-    case TrimMapReason::kAcceptable:
-      return "acceptable";
-    case TrimMapReason::kNotConverged:
-      return "not_converged";
-    case TrimMapReason::kElevatorLimit:
-      return "elevator_limit";
-    case TrimMapReason::kStabilizerLimit:
-      return "stabilizer_limit";
-    case TrimMapReason::kThrustMax:
-      return "thrust_max";
-    case TrimMapReason::kThrustIdle:
-      return "thrust_idle";
-    case TrimMapReason::kAlphaRange:
-      return "alpha_range";
-    case TrimMapReason::kMachRange:
-      return "mach_range";
-    case TrimMapReason::kNotComputed:
-      return "not_computed";
-  }
-  return "unknown";
-}
+std::string_view to_string(TrimMapReason reason) { return enum_name(reason); }
 
 TrimMapReason primary_reason(const Aircraft& ac, const TrimResult& r) {
   if (!r.converged) return TrimMapReason::kNotConverged;

@@ -35,24 +35,9 @@ const TrimModeInfo& trim_mode_info(TrimMode mode) {
   throw InputError(fmt::format("trim mode {} is not a known mode", static_cast<int>(mode)));
 }
 
-TrimMode parse_trim_mode(std::string_view name) {
-  if (name == "paper" || name == "level-at-alpha") return TrimMode::kPaper;
-  if (name == "conventional" || name == "level") return TrimMode::kConventional;
-  if (name == "climb" || name == "descent") return TrimMode::kClimb;
-  if (name == "pull-up" || name == "pullup" || name == "push-over" || name == "pushover") {
-    return TrimMode::kPullUp;
-  }
-  throw InputError(fmt::format(
-      "trim mode '{}' is unknown (allowed: paper, conventional, climb, pull-up; aliases "
-      "level-at-alpha, level, descent, pullup, push-over, pushover)",
-      name));
-}
+TrimMode parse_trim_mode(std::string_view name) { return parse_enum<TrimMode>(name); }
 
-FixedEffector parse_fixed_effector(std::string_view name) {
-  if (name == "elevator") return FixedEffector::kElevator;
-  if (name == "stabilizer" || name == "stabiliser") return FixedEffector::kStabilizer;
-  throw InputError(fmt::format("fixed effector '{}' is unknown (allowed: elevator, stabilizer)", name));
-}
+FixedEffector parse_fixed_effector(std::string_view name) { return parse_enum<FixedEffector>(name); }
 
 TrimResult trim(const Aircraft& ac, const AeroOptions& aero, const TrimRequest& r,
                 const TrimOptions& options) {

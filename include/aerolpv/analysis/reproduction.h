@@ -48,10 +48,12 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/analysis/error_index.h"
@@ -117,6 +119,16 @@ enum class ExperimentStatus {
   kPartial,  ///< it ran, but some run failed, stopped early or has no paper value
   kFailed,   ///< nothing usable (e.g. the model could not be built)
   kSkipped,  ///< not selected
+};
+
+template <>
+struct EnumNames<ExperimentStatus> {
+  static constexpr std::string_view kWhat = "experiment status";
+  static constexpr std::array<std::pair<ExperimentStatus, std::string_view>, 4> kNames{{
+      {ExperimentStatus::kOk, "ok"},
+      {ExperimentStatus::kPartial, "partial"},
+      {ExperimentStatus::kFailed, "failed"},
+      {ExperimentStatus::kSkipped, "skipped"}}};
 };
 /// `ok`, `partial`, `failed`, `skipped`.
 std::string_view to_string(ExperimentStatus status);

@@ -18,7 +18,9 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -26,7 +28,9 @@
 
 namespace aerolpv {
 
-/// Specialise with `kWhat` (what the enum names, for messages) and `kNames`.
+/// Specialise with `kWhat` (what the enum names, for messages) and `kNames`;
+/// optionally `kAliases`, further names the parser accepts (e.g. `level` for
+/// the conventional trim), never written.
 template <class E>
 struct EnumNames;
 
@@ -47,7 +51,11 @@ constexpr std::string_view enum_name(E e) {
   return "?";
 }
 
-/// The allowed names, comma-separated.
+/// Enums whose table also has aliases.
+template <class E>
+concept EnumWithAliases = NamedEnum<E> && requires { EnumNames<E>::kAliases; };
+
+/// The allowed names, comma-separated (aliases not included).
 template <NamedEnum E>
 std::string enum_choices() {
   std::string out;
@@ -58,13 +66,30 @@ std::string enum_choices() {
   return out;
 }
 
-/// The enum named `text`. @throws InputError naming the allowed names.
+/// The names as strings, in table order (e.g. the CLI's `IsMember` choices).
+template <NamedEnum E>
+std::vector<std::string> enum_name_list() {
+  std::vector<std::string> out;
+  for (const auto& entry : EnumNames<E>::kNames) out.emplace_back(entry.second);
+  return out;
+}
+
+/// The enum named `text` (a name or an alias). @throws InputError naming the
+/// allowed names and aliases.
 template <NamedEnum E>
 E parse_enum(std::string_view text) {
   for (const auto& [value, name] : EnumNames<E>::kNames) {
     if (name == text) return value;
   }
-  throw InputError(fmt::format("{} '{}' is unknown (allowed: {})", EnumNames<E>::kWhat, text, enum_choices<E>()));
+  std::string aliases;
+  if constexpr (EnumWithAliases<E>) {
+    for (const auto& [value, name] : EnumNames<E>::kAliases) {
+      if (name == text) return value;
+      aliases += (aliases.empty() ? "; aliases " : ", ") + std::string(name);
+    }
+  }
+  throw InputError(
+      fmt::format("{} '{}' is unknown (allowed: {}{})", EnumNames<E>::kWhat, text, enum_choices<E>(), aliases));
 }
 
 }  // namespace aerolpv

@@ -40,15 +40,17 @@
 
 #include <array>
 #include <cstdint>
-#include <iosfwd>
 #include <filesystem>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/linear/jacobian.h"
@@ -62,6 +64,20 @@ enum class LpvExportFormat {
   kMat73,  ///< MATLAB v7.3 `.mat` (HDF5; MATLAB, h5py)
   kJson,   ///< JSON (small grids; nested arrays)
   kCsv,    ///< CSV, one row per grid point, `#` header lines with the metadata
+};
+
+template <>
+struct EnumNames<LpvExportFormat> {
+  static constexpr std::string_view kWhat = "export format";
+  static constexpr std::array<std::pair<LpvExportFormat, std::string_view>, 4> kNames{{
+      {LpvExportFormat::kMat5, "mat"},
+      {LpvExportFormat::kMat73, "mat73"},
+      {LpvExportFormat::kJson, "json"},
+      {LpvExportFormat::kCsv, "csv"}}};
+  static constexpr std::array<std::pair<LpvExportFormat, std::string_view>, 3> kAliases{{
+      {LpvExportFormat::kMat5, "mat5"},
+      {LpvExportFormat::kMat5, "v5"},
+      {LpvExportFormat::kMat73, "v7.3"}}};
 };
 
 /// `mat`, `mat73`, `json`, `csv`.

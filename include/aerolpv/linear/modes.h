@@ -50,15 +50,18 @@
 /// that do not apply are NaN (JSON null).
 #pragma once
 
+#include <array>
 #include <complex>
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/state.h"
 
@@ -69,6 +72,15 @@ enum class ModeKind {
   kShortPeriod,  ///< fast pair dominated by alpha and q
   kPhugoid,      ///< slow pair dominated by V and theta
   kHeight,       ///< real root near 0 dominated by h
+};
+
+template <>
+struct EnumNames<ModeKind> {
+  static constexpr std::string_view kWhat = "mode kind";
+  static constexpr std::array<std::pair<ModeKind, std::string_view>, 3> kNames{{
+      {ModeKind::kShortPeriod, "short_period"},
+      {ModeKind::kPhugoid, "phugoid"},
+      {ModeKind::kHeight, "height"}}};
 };
 
 /// `short_period`, `phugoid`, `height`.

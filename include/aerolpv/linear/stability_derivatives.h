@@ -37,14 +37,18 @@
 ///   It is the model's Jacobian with the altitude left out (tested).
 #pragma once
 
+#include <array>
 #include <complex>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/linear/modes.h"
@@ -77,6 +81,14 @@ struct NondimensionalDerivatives {
 enum class DerivativeAxes {
   kBody,       ///< x along the fuselage reference line
   kStability,  ///< x along the trimmed velocity
+};
+
+template <>
+struct EnumNames<DerivativeAxes> {
+  static constexpr std::string_view kWhat = "derivative axes";
+  static constexpr std::array<std::pair<DerivativeAxes, std::string_view>, 2> kNames{{
+      {DerivativeAxes::kBody, "body"},
+      {DerivativeAxes::kStability, "stability"}}};
 };
 
 /// "body" or "stability".

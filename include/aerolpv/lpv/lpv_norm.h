@@ -18,12 +18,16 @@
 /// solver's own gamma fails the check by its tolerance).
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
 #include "aerolpv/lti/hinf_norm.h"
@@ -61,6 +65,20 @@ enum class LpvNormStatus {
   kInfeasible,     ///< the SDP is infeasible: no bound with this Lyapunov structure
   kSolverFailure,  ///< the SDP failed numerically, or its answer could not be certified
 };
+
+}  // namespace aerolpv::lpv
+namespace aerolpv {
+template <>
+struct EnumNames<lpv::LpvNormStatus> {
+  static constexpr std::string_view kWhat = "LPV norm status";
+  static constexpr std::array<std::pair<lpv::LpvNormStatus, std::string_view>, 4> kNames{{
+      {lpv::LpvNormStatus::kBounded, "bounded"},
+      {lpv::LpvNormStatus::kUnstableNode, "unstable_node"},
+      {lpv::LpvNormStatus::kInfeasible, "infeasible"},
+      {lpv::LpvNormStatus::kSolverFailure, "solver_failure"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::lpv {
 std::string_view to_string(LpvNormStatus status);
 
 struct LpvNormResult {

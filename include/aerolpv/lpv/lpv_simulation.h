@@ -13,12 +13,16 @@
 /// `<p>_rate` (a rate-dependent controller's) take the rate of `<p>`.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
 #include "aerolpv/sim/dopri5.h"
 
@@ -54,6 +58,19 @@ struct LpvSimulationResult {
   double first_violation_time_s = -1.0;
   long rhs_evaluations = 0;
 };
+
+}  // namespace aerolpv::lpv
+namespace aerolpv {
+template <>
+struct EnumNames<lpv::LpvSimulationStatus> {
+  static constexpr std::string_view kWhat = "LPV simulation status";
+  static constexpr std::array<std::pair<lpv::LpvSimulationStatus, std::string_view>, 3> kNames{{
+      {lpv::LpvSimulationStatus::kCompleted, "completed"},
+      {lpv::LpvSimulationStatus::kStoppedOnViolation, "stopped_on_violation"},
+      {lpv::LpvSimulationStatus::kIntegratorFailure, "integrator_failure"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::lpv {
 
 /// The system interpolated at a parameter point (full parameter vector,
 /// including `_rate` parameters). `outside`/`masked` report whether the

@@ -26,12 +26,16 @@
 /// against gamma. See docs/lpv.md for the LMIs and formulas.
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
 #include "aerolpv/sdp/sdp_solver.h"
@@ -84,6 +88,20 @@ enum class SynthesisStatus {
   kInfeasible,     ///< the synthesis LMIs are infeasible
   kSolverFailure,  ///< the SDP failed numerically
 };
+
+}  // namespace aerolpv::lpv
+namespace aerolpv {
+template <>
+struct EnumNames<lpv::SynthesisStatus> {
+  static constexpr std::string_view kWhat = "synthesis status";
+  static constexpr std::array<std::pair<lpv::SynthesisStatus, std::string_view>, 4> kNames{{
+      {lpv::SynthesisStatus::kVerified, "verified"},
+      {lpv::SynthesisStatus::kNotVerified, "not_verified"},
+      {lpv::SynthesisStatus::kInfeasible, "infeasible"},
+      {lpv::SynthesisStatus::kSolverFailure, "solver_failure"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::lpv {
 std::string_view to_string(SynthesisStatus status);
 
 /// Closed-loop check at one node.

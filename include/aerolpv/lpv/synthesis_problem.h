@@ -30,13 +30,16 @@
 /// error names the file and the entry.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
 
@@ -54,6 +57,18 @@ struct SynthesisProblem {
   std::vector<std::string> x_basis, y_basis;  ///< basis texts (lpv/basis.h)
   SynthesisOptions options;            ///< with the bases parsed in
 };
+
+}  // namespace aerolpv::lpv
+namespace aerolpv {
+template <>
+struct EnumNames<lpv::ControllerKind> {
+  static constexpr std::string_view kWhat = "controller kind";
+  static constexpr std::array<std::pair<lpv::ControllerKind, std::string_view>, 2> kNames{{
+      {lpv::ControllerKind::kStateFeedback, "state_feedback"},
+      {lpv::ControllerKind::kOutputFeedback, "output_feedback"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::lpv {
 
 /// @throws InputError naming `context` and the entry.
 SynthesisProblem synthesis_problem_from_json(const nlohmann::json& j, const std::filesystem::path& base_dir,

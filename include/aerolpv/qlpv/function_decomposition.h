@@ -47,11 +47,14 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/qlpv/lp_decomposition.h"
@@ -66,6 +69,14 @@ using DecompositionCoefficients = Eigen::Matrix<double, kNumStates, 3>;
 enum class DecompositionMethod {
   kPerPoint,  ///< decompose_point at every grid point and row (the paper)
   kGlobal,    ///< decompose_grid_global per row (smooth f_i over the grid)
+};
+
+template <>
+struct EnumNames<DecompositionMethod> {
+  static constexpr std::string_view kWhat = "decomposition method";
+  static constexpr std::array<std::pair<DecompositionMethod, std::string_view>, 2> kNames{{
+      {DecompositionMethod::kPerPoint, "per-point"},
+      {DecompositionMethod::kGlobal, "global"}}};
 };
 
 /// `per-point`, `global`.

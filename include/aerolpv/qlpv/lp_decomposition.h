@@ -101,6 +101,7 @@
 /// certifies it, so `(f, eps)` is always exactly consistent with the bounds.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -109,6 +110,8 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+
+#include "aerolpv/core/enum_names.h"
 
 namespace aerolpv {
 
@@ -124,6 +127,18 @@ enum class LpStatus {
   Unbounded,       ///< CLP reported dual infeasibility (cannot happen for valid input)
   IterationLimit,  ///< stopped on the iteration or time limit; f is CLP's last iterate, polished
   SolverError,     ///< CLP stopped on numerical difficulties, or the equality could not be met
+};
+
+template <>
+struct EnumNames<LpStatus> {
+  static constexpr std::string_view kWhat = "LP status";
+  static constexpr std::array<std::pair<LpStatus, std::string_view>, 6> kNames{{
+      {LpStatus::Optimal, "Optimal"},
+      {LpStatus::Degenerate, "Degenerate"},
+      {LpStatus::Infeasible, "Infeasible"},
+      {LpStatus::Unbounded, "Unbounded"},
+      {LpStatus::IterationLimit, "IterationLimit"},
+      {LpStatus::SolverError, "SolverError"}}};
 };
 
 /// Name of a status (`"Optimal"`, ...).

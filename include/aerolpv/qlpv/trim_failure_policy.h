@@ -16,11 +16,14 @@
 /// range (then the trim is made at the nearest point of the range).
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <Eigen/Core>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/trim/trim.h"
 
@@ -32,10 +35,26 @@ enum class TrimFailurePolicy {
   kContinue,  ///< use the unconverged / unacceptable trim values; count the failures
 };
 
+template <>
+struct EnumNames<TrimFailurePolicy> {
+  static constexpr std::string_view kWhat = "trim failure policy";
+  static constexpr std::array<std::pair<TrimFailurePolicy, std::string_view>, 2> kNames{{
+      {TrimFailurePolicy::kStop, "stop"},
+      {TrimFailurePolicy::kContinue, "continue"}}};
+};
+
 /// Which trims count as failures.
 enum class TrimFailureCriterion {
   kNotAcceptable,  ///< not converged, outside the data range, or a control outside its limits
   kNotConverged,   ///< only not converged or outside the data range (limits ignored)
+};
+
+template <>
+struct EnumNames<TrimFailureCriterion> {
+  static constexpr std::string_view kWhat = "trim failure criterion";
+  static constexpr std::array<std::pair<TrimFailureCriterion, std::string_view>, 2> kNames{{
+      {TrimFailureCriterion::kNotAcceptable, "unacceptable"},
+      {TrimFailureCriterion::kNotConverged, "unconverged"}}};
 };
 
 /// `stop`, `continue`.

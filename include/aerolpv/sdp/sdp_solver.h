@@ -12,14 +12,17 @@
 /// y = x, b = -c, and per LMI block C = -(F_0 + margin I), A_i = F_i.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/options_schema.h"
 #include "aerolpv/sdp/lmi_problem.h"
 
@@ -34,6 +37,22 @@ enum class SdpStatus {
   kIterationLimit,    ///< the iteration limit was reached
   kNotSolved,         ///< solve() was not called
 };
+}  // namespace aerolpv::sdp
+namespace aerolpv {
+template <>
+struct EnumNames<sdp::SdpStatus> {
+  static constexpr std::string_view kWhat = "SDP status";
+  static constexpr std::array<std::pair<sdp::SdpStatus, std::string_view>, 7> kNames{{
+      {sdp::SdpStatus::kOptimal, "optimal"},
+      {sdp::SdpStatus::kFeasible, "feasible"},
+      {sdp::SdpStatus::kInfeasible, "infeasible"},
+      {sdp::SdpStatus::kUnbounded, "unbounded"},
+      {sdp::SdpStatus::kNumericalFailure, "numerical_failure"},
+      {sdp::SdpStatus::kIterationLimit, "iteration_limit"},
+      {sdp::SdpStatus::kNotSolved, "not_solved"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::sdp {
 
 /// `optimal`, `feasible`, `infeasible`, `unbounded`, `numerical_failure`, `iteration_limit`, `not_solved`.
 std::string_view to_string(SdpStatus status);

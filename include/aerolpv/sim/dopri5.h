@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -32,6 +33,7 @@
 
 #include <Eigen/Core>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/sim/integrate_with_output.h"
 
 namespace aerolpv {
@@ -47,6 +49,15 @@ enum class Dopri5Status {
   kOk,                ///< step accepted (or integration reached its end)
   kStepSizeCollapse,  ///< the step needed for the tolerance fell below min_step_s
   kNonFinite,         ///< the step kept producing non-finite values until it collapsed
+};
+
+template <>
+struct EnumNames<Dopri5Status> {
+  static constexpr std::string_view kWhat = "DOPRI5 status";
+  static constexpr std::array<std::pair<Dopri5Status, std::string_view>, 3> kNames{{
+      {Dopri5Status::kOk, "ok"},
+      {Dopri5Status::kStepSizeCollapse, "step_size_collapse"},
+      {Dopri5Status::kNonFinite, "non_finite"}}};
 };
 
 /// Machine-readable name of a Dopri5Status (`ok`, `step_size_collapse`, `non_finite`).
@@ -82,24 +93,8 @@ struct Dopri5Options {
   void Validate() const;
 };
 
-/// Work counters of a Dopri5 stepper.
-struct Dopri5Counters {
-  long accepted_steps = 0;
-  long rejected_steps = 0;
-  long rhs_evaluations = 0;
-  /// Smallest / largest accepted step, s (+inf / 0 before the first step).
-  double min_step_s = std::numeric_limits<double>::infinity();
-  double max_step_s = 0.0;
-
-  /// Adds another run's counters (min/max combine).
-  void Add(const Dopri5Counters& other) {
-    accepted_steps += other.accepted_steps;
-    rejected_steps += other.rejected_steps;
-    rhs_evaluations += other.rhs_evaluations;
-    min_step_s = std::min(min_step_s, other.min_step_s);
-    max_step_s = std::max(max_step_s, other.max_step_s);
-  }
-};
+/// Work counters of a Dopri5 stepper (the steppers share the type).
+using Dopri5Counters = IntegratorCounters;
 
 namespace dopri5_detail {
 // Butcher tableau of Dormand & Prince (1980), Hairer's dopri5.f.
@@ -338,11 +333,7 @@ class Dopri5 {
 };
 
 /// Result of integrate_dopri5.
-struct Dopri5Result {
-  Dopri5Status status = Dopri5Status::kOk;
-  double t_final = 0.0;  ///< time reached, s (t1 on success)
-  Dopri5Counters counters;
-};
+using Dopri5Result = IntegrationResult<Dopri5Status>;
 
 /// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` (> t0) and calls
 /// `observer(t, y_at_t)` for each of `output_times` (ascending, in [t0, t1];
@@ -352,9 +343,8 @@ template <int N, class F, class Observer>
 Dopri5Result integrate_dopri5(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1,
                               const Dopri5Options& options, std::span<const double> output_times,
                               Observer&& observer) {
-  options.Validate();
-  Dopri5<N> stepper(options);
-  return integrate_with_output<Dopri5Result>(stepper, f, t0, y, t1, output_times, observer);
+  return integrate_with_stepper<Dopri5, N>(std::forward<F>(f), t0, y, t1, options, output_times,
+                                          std::forward<Observer>(observer));
 }
 
 /// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` without output.

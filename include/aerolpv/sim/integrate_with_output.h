@@ -5,14 +5,47 @@
 ///
 /// A stepper provides `Initialize(f, t0, y0, t1)`, `Step(f, t1)` returning a
 /// status enum whose success value is `kOk`, `t()`, `y()`, `DenseOutput(t)`
-/// and `counters()`; a result type provides `status`, `t_final` and
-/// `counters`.
+/// and `counters()` (IntegratorCounters); the result is
+/// `IntegrationResult<Status>`. The work counters and the result are the same
+/// types for every stepper, so that a caller (sim/simulator.h) reports them
+/// once.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <span>
 
+#include <Eigen/Core>
+
 namespace aerolpv {
+
+/// Work counters of a stepper (a fixed-step one never rejects a step).
+struct IntegratorCounters {
+  long accepted_steps = 0;
+  long rejected_steps = 0;
+  long rhs_evaluations = 0;
+  /// Smallest / largest accepted step, s (+inf / 0 before the first step).
+  double min_step_s = std::numeric_limits<double>::infinity();
+  double max_step_s = 0.0;
+
+  /// Adds another run's counters (min/max combine).
+  void Add(const IntegratorCounters& other) {
+    accepted_steps += other.accepted_steps;
+    rejected_steps += other.rejected_steps;
+    rhs_evaluations += other.rhs_evaluations;
+    min_step_s = std::min(min_step_s, other.min_step_s);
+    max_step_s = std::max(max_step_s, other.max_step_s);
+  }
+};
+
+/// Outcome of an integration with a stepper whose step status is `Status`.
+template <class Status>
+struct IntegrationResult {
+  Status status = Status::kOk;
+  double t_final = 0.0;  ///< time reached, s (t1 on success)
+  IntegratorCounters counters;
+};
 
 /// Integrates with `stepper` from (`t0`, `y`) to `t1` and calls
 /// `observer(t, y_at_t)` for each of `output_times` (ascending, in [t0, t1];
@@ -46,6 +79,17 @@ Result integrate_with_output(Stepper& stepper, F&& f, double t0, Vec& y, double 
   result.t_final = stepper.t();
   result.counters = stepper.counters();
   return result;
+}
+
+/// Validates `options`, builds `Stepper<N>` from them and integrates with
+/// output (integrate_with_output); the no-output form passes no times.
+template <template <int> class Stepper, int N, class Options, class F, class Observer>
+auto integrate_with_stepper(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1, const Options& options,
+                            std::span<const double> output_times, Observer&& observer) {
+  options.Validate();
+  Stepper<N> stepper(options);
+  using Status = decltype(stepper.Step(f, t1));
+  return integrate_with_output<IntegrationResult<Status>>(stepper, f, t0, y, t1, output_times, observer);
 }
 
 }  // namespace aerolpv

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -19,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/sim/integrate_with_output.h"
 
 namespace aerolpv {
@@ -39,17 +41,19 @@ enum class Rk4Status {
   kNonFinite,  ///< the step produced a non-finite state or derivative (state kept)
 };
 
+template <>
+struct EnumNames<Rk4Status> {
+  static constexpr std::string_view kWhat = "RK4 status";
+  static constexpr std::array<std::pair<Rk4Status, std::string_view>, 2> kNames{{
+      {Rk4Status::kOk, "ok"},
+      {Rk4Status::kNonFinite, "non_finite"}}};
+};
+
 /// Machine-readable name of an Rk4Status (`ok`, `non_finite`).
 std::string_view to_string(Rk4Status status);
 
-/// Work counters of an Rk4 stepper (same fields as Dopri5Counters).
-struct Rk4Counters {
-  long accepted_steps = 0;
-  long rejected_steps = 0;  ///< always 0 (fixed step)
-  long rhs_evaluations = 0;
-  double min_step_s = std::numeric_limits<double>::infinity();  ///< smallest step taken, s
-  double max_step_s = 0.0;                                       ///< largest step taken, s
-};
+/// Work counters of an Rk4 stepper (the steppers share the type; never a rejected step).
+using Rk4Counters = IntegratorCounters;
 
 /// Fixed-step RK4 stepper on `Eigen::Matrix<double, N, 1>`.
 template <int N>
@@ -154,11 +158,7 @@ class Rk4 {
 };
 
 /// Result of integrate_rk4.
-struct Rk4Result {
-  Rk4Status status = Rk4Status::kOk;
-  double t_final = 0.0;  ///< time reached, s (t1 on success)
-  Rk4Counters counters;
-};
+using Rk4Result = IntegrationResult<Rk4Status>;
 
 /// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` (> t0) with fitted fixed
 /// steps, calling `observer(t, y_at_t)` for each of `output_times` (ascending,
@@ -168,9 +168,8 @@ template <int N, class F, class Observer>
 Rk4Result integrate_rk4(F&& f, double t0, Eigen::Matrix<double, N, 1>& y, double t1,
                         const Rk4Options& options, std::span<const double> output_times,
                         Observer&& observer) {
-  options.Validate();
-  Rk4<N> stepper(options);
-  return integrate_with_output<Rk4Result>(stepper, f, t0, y, t1, output_times, observer);
+  return integrate_with_stepper<Rk4, N>(std::forward<F>(f), t0, y, t1, options, output_times,
+                                       std::forward<Observer>(observer));
 }
 
 /// Integrates y' = f(t, y) from (`t0`, `y`) to `t1` without output.

@@ -11,14 +11,17 @@
 /// with the samples up to that point; it never throws.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/sim/signals.h"
@@ -29,6 +32,14 @@ namespace aerolpv {
 enum class IntegratorKind {
   kDopri5,  ///< adaptive Dormand-Prince 5(4) with dense output (default)
   kRk4,     ///< classic RK4 with a fixed step fitted to each segment
+};
+
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr std::string_view kWhat = "integrator";
+  static constexpr std::array<std::pair<IntegratorKind, std::string_view>, 2> kNames{{
+      {IntegratorKind::kDopri5, "dopri5"},
+      {IntegratorKind::kRk4, "rk4"}}};
 };
 
 /// `dopri5` or `rk4`.
@@ -70,6 +81,17 @@ enum class SimulationStatus {
   kStepSizeCollapse,  ///< DOPRI5 needed a step below min_step_s
   kNonFiniteState,    ///< the state or its derivative became NaN/inf
   kInterrupted,       ///< the cancel flag was set
+};
+
+template <>
+struct EnumNames<SimulationStatus> {
+  static constexpr std::string_view kWhat = "simulation status";
+  static constexpr std::array<std::pair<SimulationStatus, std::string_view>, 5> kNames{{
+      {SimulationStatus::kCompleted, "completed"},
+      {SimulationStatus::kStoppedByModel, "stopped_by_model"},
+      {SimulationStatus::kStepSizeCollapse, "step_size_collapse"},
+      {SimulationStatus::kNonFiniteState, "non_finite_state"},
+      {SimulationStatus::kInterrupted, "interrupted"}}};
 };
 
 /// `completed`, `stopped_by_model`, `step_size_collapse`, `non_finite_state`, `interrupted`.

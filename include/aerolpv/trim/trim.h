@@ -28,13 +28,16 @@
 /// See docs/trim.md for the derivation, the scaling and measured numbers.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/error.h"  // InputError, thrown for invalid arguments
@@ -50,10 +53,37 @@ enum class TrimMode {
   kPullUp,        ///< steady pitch rate q = g (n - cos gamma) / V at the bottom (n > cos gamma) or top of a manoeuvre
 };
 
+template <>
+struct EnumNames<TrimMode> {
+  static constexpr std::string_view kWhat = "trim mode";
+  static constexpr std::array<std::pair<TrimMode, std::string_view>, 4> kNames{{
+      {TrimMode::kPaper, "paper"},
+      {TrimMode::kConventional, "conventional"},
+      {TrimMode::kClimb, "climb"},
+      {TrimMode::kPullUp, "pull-up"}}};
+  static constexpr std::array<std::pair<TrimMode, std::string_view>, 6> kAliases{{
+      {TrimMode::kPaper, "level-at-alpha"},
+      {TrimMode::kConventional, "level"},
+      {TrimMode::kClimb, "descent"},
+      {TrimMode::kPullUp, "pullup"},
+      {TrimMode::kPullUp, "push-over"},
+      {TrimMode::kPullUp, "pushover"}}};
+};
+
 /// The pitch effector held fixed in the alpha-free modes.
 enum class FixedEffector {
   kElevator,    ///< elevator fixed (e.g. at 0: the stabilizer trims, as the B747 does)
   kStabilizer,  ///< stabilizer fixed; the elevator trims
+};
+
+template <>
+struct EnumNames<FixedEffector> {
+  static constexpr std::string_view kWhat = "fixed effector";
+  static constexpr std::array<std::pair<FixedEffector, std::string_view>, 2> kNames{{
+      {FixedEffector::kElevator, "elevator"},
+      {FixedEffector::kStabilizer, "stabilizer"}}};
+  static constexpr std::array<std::pair<FixedEffector, std::string_view>, 1> kAliases{{
+      {FixedEffector::kStabilizer, "stabiliser"}}};
 };
 
 /// `paper`, `conventional`, `climb`, `pull-up`.

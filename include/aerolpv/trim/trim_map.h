@@ -23,10 +23,12 @@
 #include <iosfwd>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/trim/trim.h"
 
 namespace aerolpv {
@@ -45,6 +47,21 @@ enum class TrimMapReason {
   kAlphaRange,       ///< alpha outside the aero data range
   kMachRange,        ///< the speed is outside the data's Mach range at this altitude (not trimmed)
   kNotComputed,      ///< not computed: the map was cancelled
+};
+
+template <>
+struct EnumNames<TrimMapReason> {
+  static constexpr std::string_view kWhat = "trim map reason";
+  static constexpr std::array<std::pair<TrimMapReason, std::string_view>, 9> kNames{{
+      {TrimMapReason::kAcceptable, "acceptable"},
+      {TrimMapReason::kNotConverged, "not_converged"},
+      {TrimMapReason::kElevatorLimit, "elevator_limit"},
+      {TrimMapReason::kStabilizerLimit, "stabilizer_limit"},
+      {TrimMapReason::kThrustMax, "thrust_max"},
+      {TrimMapReason::kThrustIdle, "thrust_idle"},
+      {TrimMapReason::kAlphaRange, "alpha_range"},
+      {TrimMapReason::kMachRange, "mach_range"},
+      {TrimMapReason::kNotComputed, "not_computed"}}};
 };
 
 /// Number of TrimMapReason values.

@@ -15,6 +15,8 @@
 
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/qlpv/model_factory.h"
+#include "aerolpv/sim/simulator.h"
 
 namespace aerolpv::cli {
 
@@ -46,6 +48,39 @@ struct AircraftOptions {
   std::shared_ptr<const Aircraft> load() const;
   AeroOptions aero_options() const;
 };
+
+/// `--integrator --rtol --atol --step`, written into a SimulationOptions
+/// (`simulate`, `compare`).
+struct IntegratorFlags {
+  std::string integrator = "dopri5";
+  void add_to(CLI::App* app, SimulationOptions* sim);
+  /// Sets `sim->integrator` from --integrator (the tolerances are bound directly).
+  void apply(SimulationOptions* sim) const;
+};
+
+/// The options of the models that re-trim or decompose (`simulate`,
+/// `compare`): `--trim-alpha --trim-speed --trim-altitude` (default: the
+/// flight point), `--fs-gamma --decomposition --lambda --on-trim-failure`.
+struct ModelFlags {
+  double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
+  double fs_gamma = 0.1, lambda = 1e-3;
+  std::string decomposition = "per-point";
+  std::string on_trim_failure = "continue";
+  void add_to(CLI::App* app);
+  /// The factory options, the trim point defaulting to (alpha_deg, V, h).
+  ModelFactoryOptions factory_options(double alpha_deg, double speed_m_s, double altitude_m) const;
+
+ private:
+  CLI::Option* trim_alpha_ = nullptr;
+  CLI::Option* trim_speed_ = nullptr;
+  CLI::Option* trim_altitude_ = nullptr;
+};
+
+/// `--fs-gamma`, the Function Substitution tolerance Gamma, bound to `gamma`,
+/// and the old name `--gamma`, which now fails with a line pointing to
+/// `--fs-gamma` (`--gamma` is the flight-path angle of trim, linearize and
+/// derivatives).
+void add_fs_gamma_flag(CLI::App* app, double* gamma);
 
 /// The flight point `(alpha, V, h)` in user units.
 struct FlightPointOptions {

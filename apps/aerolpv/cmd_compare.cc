@@ -30,12 +30,9 @@ Command register_compare(CLI::App& app) {
     FlightPointOptions point;
     std::vector<std::string> models = {"nonlinear", "jacobian", "state", "function"};
     std::vector<std::string> inputs;
-    std::string integrator = "dopri5";
+    IntegratorFlags integrator;
     SimulationOptions sim;
-    double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
-    double gamma = 0.1, lambda = 1e-3;
-    std::string decomposition = "per-point";
-    std::string on_trim_failure = "continue";
+    ModelFlags model_flags;
     int threads = 0;
     std::string out_dir;
     bool json = false;
@@ -57,28 +54,13 @@ Command register_compare(CLI::App& app) {
   sub->add_option("--duration", args->sim.duration_s, "Simulated time, s")->capture_default_str();
   sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second (the error index grid)")
       ->capture_default_str();
-  sub->add_option("--integrator", args->integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
-      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()));
-  sub->add_option("--rtol", args->sim.rtol, "DOPRI5 relative tolerance")->capture_default_str();
-  sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
-  sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
-  auto* ta = sub->add_option("--trim-alpha", args->trim_alpha_deg,
-                             "Function Substitution / eq. (31) trim point alpha, deg (default: --alpha)");
-  auto* tv = sub->add_option("--trim-speed", args->trim_speed_m_s, "... trim point speed, m/s (default: --speed)");
-  auto* th = sub->add_option("--trim-altitude", args->trim_altitude_m, "... trim point altitude, m (default: --altitude)");
-  sub->add_option("--gamma", args->gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
-  sub->add_option("--decomposition", args->decomposition, "Function Substitution LP: per-point or global")
-      ->capture_default_str();
-  sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
-  sub->add_option("--on-trim-failure", args->on_trim_failure,
-                  "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
-      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))
-      ->capture_default_str();
+  args->integrator.add_to(sub, &args->sim);
+  args->model_flags.add_to(sub);
   sub->add_option("--threads", args->threads, "Models simulated in parallel (0 = all cores)")->capture_default_str();
   sub->add_option("--out-dir", args->out_dir, "Also write one CSV per run, <dir>/<model>.csv (atomically)");
   sub->add_flag("--json", args->json, "Print one JSON object instead of the table");
 
-  auto run = [args, ta, tv, th]() {
+  auto run = [args]() {
     ComparisonOptions o;
     o.models = args->models;
     o.alpha_rad = args->point.alpha_deg * units::kDegToRad;
@@ -86,14 +68,8 @@ Command register_compare(CLI::App& app) {
     o.altitude_m = args->point.altitude_m;
     o.input_specs = args->inputs;
     o.sim = args->sim;
-    o.sim.integrator = parse_integrator_kind(args->integrator);
-    o.factory.trim_alpha_rad = (ta->count() ? args->trim_alpha_deg : args->point.alpha_deg) * units::kDegToRad;
-    o.factory.trim_speed_m_s = tv->count() ? args->trim_speed_m_s : args->point.speed_m_s;
-    o.factory.trim_altitude_m = th->count() ? args->trim_altitude_m : args->point.altitude_m;
-    o.factory.gamma = args->gamma;
-    o.factory.lambda = args->lambda;
-    o.factory.decomposition_method = parse_decomposition_method(args->decomposition);
-    o.factory.trim_failure_policy = parse_trim_failure_policy(args->on_trim_failure);
+    args->integrator.apply(&o.sim);
+    o.factory = args->model_flags.factory_options(args->point.alpha_deg, args->point.speed_m_s, args->point.altitude_m);
     o.threads = args->threads;
     o.Validate();
     const std::filesystem::path out_dir(args->out_dir);

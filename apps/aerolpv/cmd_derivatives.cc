@@ -12,32 +12,19 @@
 namespace aerolpv::cli {
 
 Command register_derivatives(CLI::App& app) {
-  struct Args {
-    AircraftOptions aircraft;
-    TrimPointOptions point;
-    bool json = false;
-  };
-  auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand(
-      "derivatives",
+  return register_trim_point_command(
+      app, "derivatives",
       "Trim (paper, conventional or climb) and print the stability and control derivatives: CL, CD, Cm "
-      "(stability axes), Xu ... Mq (body and stability axes), four-state modes");
-  args->aircraft.add_to(sub);
-  args->point.add_to(sub, "derivatives");
-  sub->add_flag("--json", args->json, "Print one JSON object");
-  auto run = [args]() {
-    const TrimRequest req = args->point.to_request();
-    const auto ac = args->aircraft.load();
-    const AeroOptions aero = args->aircraft.aero_options();
-    const StabilityDerivatives d = stability_derivatives_at_trim(*ac, aero, req);
-    if (args->json) {
-      print_json_line(d.to_json());
-    } else {
-      std::cout << d.FullReport();
-    }
-    return 0;
-  };
-  return {sub, run};
+      "(stability axes), Xu ... Mq (body and stability axes), four-state modes",
+      "Print one JSON object", [](const TrimPointCall& c) {
+        const StabilityDerivatives d = stability_derivatives_at_trim(c.aircraft, c.aero, c.request);
+        if (c.json) {
+          print_json_line(d.to_json());
+        } else {
+          std::cout << d.FullReport();
+        }
+        return 0;
+      });
 }
 
 }  // namespace aerolpv::cli

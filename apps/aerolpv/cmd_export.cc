@@ -37,7 +37,7 @@ Command register_export(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--trim-speed", args->trim_speed_m_s, "... speed, m/s")->capture_default_str();
   sub->add_option("--trim-altitude", args->trim_altitude_m, "... altitude, m")->capture_default_str();
-  sub->add_option("--gamma", args->gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
+  add_fs_gamma_flag(sub, &args->gamma);
   sub->add_flag("--json", args->json, "Print a one-line JSON summary");
   auto run = [args]() {
     const LpvExportFormat format = args->format.empty() ? lpv_export_format_for_path(args->out)

@@ -83,8 +83,7 @@ Command register_reproduce(CLI::App& app) {
   sub->add_option("--experiments", args->repro.experiments,
                   "Run only these experiments, comma-separated: fig1,fig2,...,fig8,table3,table4 (default: all)")
       ->delimiter(',');
-  sub->add_option("--gamma", args->repro.factory.gamma, "Function Substitution tolerance Gamma (>= 0)")
-      ->capture_default_str();
+  add_fs_gamma_flag(sub, &args->repro.factory.gamma);
   sub->add_option("--decomposition", args->decomposition, "Function Substitution LP: per-point or global")
       ->capture_default_str();
   sub->add_option("--lambda", args->repro.factory.lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();

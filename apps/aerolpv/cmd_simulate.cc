@@ -44,14 +44,11 @@ Command register_simulate(CLI::App& app) {
     FlightPointOptions point;
     std::vector<std::string> inputs;
     std::string out;
-    std::string integrator = "dopri5";
+    IntegratorFlags integrator;
     SimulationOptions sim;
     bool json = false;
     std::string model = "nonlinear";
-    double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
-    double gamma = 0.1, lambda = 1e-3;
-    std::string decomposition = "per-point";
-    std::string on_trim_failure = "continue";
+    ModelFlags model_flags;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -65,32 +62,15 @@ Command register_simulate(CLI::App& app) {
   sub->add_option("--duration", args->sim.duration_s, "Simulated time, s")->capture_default_str();
   sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second")->capture_default_str();
   sub->add_option("--out", args->out, "CSV file to write (written atomically)")->required();
-  sub->add_option("--integrator", args->integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
-      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()));
-  sub->add_option("--rtol", args->sim.rtol, "DOPRI5 relative tolerance")->capture_default_str();
-  sub->add_option("--atol", args->sim.atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
-  sub->add_option("--step", args->sim.fixed_step_s, "RK4 step, s")->capture_default_str();
+  args->integrator.add_to(sub, &args->sim);
   sub->add_flag("--json", args->json, "Print a one-line JSON summary");
   std::string names;
   for (std::string_view n : kModelNames) names += (names.empty() ? "" : "|") + std::string(n);
   sub->add_option("--model", args->model, "Model to simulate: " + names)->capture_default_str();
-  auto* ta = sub->add_option("--trim-alpha", args->trim_alpha_deg,
-                             "Function Substitution / eq. (31) trim point alpha, deg (default: --alpha)");
-  auto* tv = sub->add_option("--trim-speed", args->trim_speed_m_s, "... trim point speed, m/s (default: --speed)");
-  auto* th = sub->add_option("--trim-altitude", args->trim_altitude_m, "... trim point altitude, m (default: --altitude)");
-  sub->add_option("--gamma", args->gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
-  sub->add_option("--decomposition", args->decomposition, "Function Substitution LP: per-point or global")
-      ->capture_default_str();
-  sub->add_option("--lambda", args->lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
-  sub->add_option("--on-trim-failure", args->on_trim_failure,
-                  "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
-      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))->capture_default_str();
+  args->model_flags.add_to(sub);
 
-  auto run = [args, ta, tv, th]() {
-    if (ta->count() == 0) args->trim_alpha_deg = args->point.alpha_deg;
-    if (tv->count() == 0) args->trim_speed_m_s = args->point.speed_m_s;
-    if (th->count() == 0) args->trim_altitude_m = args->point.altitude_m;
-    args->sim.integrator = parse_integrator_kind(args->integrator);
+  auto run = [args]() {
+    args->integrator.apply(&args->sim);
     args->sim.Validate();
     check_writable(args->out);
     const auto ac = args->aircraft.load();
@@ -109,14 +89,8 @@ Command register_simulate(CLI::App& app) {
     }
     const std::filesystem::path base = std::filesystem::current_path();
     const InputSignals signals = parse_input_specs(args->inputs, base);
-    ModelFactoryOptions mf;
-    mf.trim_alpha_rad = args->trim_alpha_deg * units::kDegToRad;
-    mf.trim_speed_m_s = args->trim_speed_m_s;
-    mf.trim_altitude_m = args->trim_altitude_m;
-    mf.gamma = args->gamma;
-    mf.lambda = args->lambda;
-    mf.decomposition_method = parse_decomposition_method(args->decomposition);
-    mf.trim_failure_policy = parse_trim_failure_policy(args->on_trim_failure);
+    const ModelFactoryOptions mf =
+        args->model_flags.factory_options(args->point.alpha_deg, args->point.speed_m_s, args->point.altitude_m);
     const std::unique_ptr<DynamicModel> model_ptr = make_model(args->model, ac, aero, mf);
     const DynamicModel& model = *model_ptr;
     const SimulationResult result = simulate(model, trim.state.to_vector(), trim.controls.to_vector(),

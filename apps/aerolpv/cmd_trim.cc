@@ -11,32 +11,19 @@
 namespace aerolpv::cli {
 
 Command register_trim(CLI::App& app) {
-  struct Args {
-    AircraftOptions aircraft;
-    TrimPointOptions point;
-    bool json = false;
-  };
-  auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand(
-      "trim", "Trim the aircraft (default: the paper's mode, level flight at given alpha, V, h)");
-  args->aircraft.add_to(sub);
-  args->point.add_to(sub, "trim");
-  sub->add_flag("--json", args->json, "Print one JSON object instead of the report");
-  auto run = [args]() {
-    const TrimRequest req = args->point.to_request();
-    const auto ac = args->aircraft.load();
-    const AeroOptions aero = args->aircraft.aero_options();
-    const TrimResult r = trim(*ac, aero, req);
-    if (args->json) {
-      nlohmann::json j = r.to_json();
-      j["flight"] = flight_json(*ac, aero, r);
-      print_json_line(j);
-    } else {
-      std::cout << r.FullReport();
-    }
-    return 0;  // an unacceptable or unconverged trim is a result, reported in its fields
-  };
-  return {sub, run};
+  return register_trim_point_command(
+      app, "trim", "Trim the aircraft (default: the paper's mode, level flight at given alpha, V, h)",
+      "Print one JSON object instead of the report", [](const TrimPointCall& c) {
+        const TrimResult r = trim(c.aircraft, c.aero, c.request);
+        if (c.json) {
+          nlohmann::json j = r.to_json();
+          j["flight"] = flight_json(c.aircraft, c.aero, r);
+          print_json_line(j);
+        } else {
+          std::cout << r.FullReport();
+        }
+        return 0;  // an unacceptable or unconverged trim is a result, reported in its fields
+      });
 }
 
 }  // namespace aerolpv::cli

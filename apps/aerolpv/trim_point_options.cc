@@ -1,5 +1,7 @@
 #include "trim_point_options.h"
 
+#include <memory>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -67,6 +69,27 @@ nlohmann::json flight_json(const Aircraft& ac, const AeroOptions& aero, const Tr
   return {{"mach", json_number(fq.mach)},          {"dynamic_pressure_pa", json_number(fq.dynamic_pressure_pa)},
           {"CL", json_number(fq.cl)},              {"CD", json_number(fq.cd)},
           {"Cm", json_number(fq.cm)},              {"load_factor", json_number(fq.load_factor)}};
+}
+
+Command register_trim_point_command(CLI::App& app, const std::string& name, const std::string& description,
+                                    const std::string& json_help, std::function<int(const TrimPointCall&)> body) {
+  struct Args {
+    AircraftOptions aircraft;
+    TrimPointOptions point;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(name, description);
+  args->aircraft.add_to(sub);
+  args->point.add_to(sub, name);
+  sub->add_flag("--json", args->json, json_help);
+  auto run = [args, body = std::move(body)]() {
+    const TrimRequest req = args->point.to_request();
+    const auto ac = args->aircraft.load();
+    const AeroOptions aero = args->aircraft.aero_options();
+    return body(TrimPointCall{*ac, aero, req, args->json});
+  };
+  return {sub, run};
 }
 
 }  // namespace aerolpv::cli

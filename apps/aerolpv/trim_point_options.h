@@ -3,12 +3,14 @@
 /// Mach), shared by `trim`, `linearize` and `derivatives`.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/trim/trim_request.h"
+#include "cli_common.h"
 
 namespace aerolpv::cli {
 
@@ -39,6 +41,21 @@ struct TrimPointOptions {
   CLI::Option* mach_ = nullptr;
   CLI::Option* rate_ = nullptr;
 };
+
+/// What a trim-point command is given: the aircraft, its aerodynamics, where
+/// to trim and whether to print JSON.
+struct TrimPointCall {
+  const Aircraft& aircraft;
+  const AeroOptions& aero;
+  const TrimRequest& request;
+  bool json;
+};
+
+/// Registers a command that takes the aircraft options, the trim point and
+/// `--json` (`trim`, `linearize`, `derivatives`): the options are parsed and
+/// the aircraft loaded once here, then `body` runs and returns the exit code.
+Command register_trim_point_command(CLI::App& app, const std::string& name, const std::string& description,
+                                    const std::string& json_help, std::function<int(const TrimPointCall&)> body);
 
 /// `{"mach", "dynamic_pressure_pa", "CL", "CD", "Cm", "load_factor"}` of the
 /// model at a trim (Cm about the cg, without thrust), for the `trim` and

@@ -25,7 +25,7 @@ constexpr const char* kSchedulingNames[3] = {"alpha", "speed", "altitude"};
 
 std::string describe_point(const Eigen::Vector3d& z, size_t p, const std::array<size_t, 3>& s) {
   return fmt::format("grid point {} (i {}, j {}, k {}: alpha {:.3f} deg, V {:.1f} m/s, h {:.0f} m)", p, s[0], s[1],
-                     s[2], z(0) * units::kRadToDeg, z(1), z(2));
+                     s[2], z(SchedulingIndex::kAlpha) * units::kRadToDeg, z(SchedulingIndex::kSpeed), z(SchedulingIndex::kAltitude));
 }
 
 }  // namespace
@@ -362,7 +362,7 @@ void write_decomposition_csv(const FunctionDecomposition& d, const std::filesyst
     const Eigen::Vector3d z = grid.point(p);
     for (int r = 0; r < kNumStates; ++r) {
       os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p, s[0], s[1], s[2],
-                        g(z(0) * units::kRadToDeg), g(z(1)), g(z(2)), kStateNames[static_cast<size_t>(r)],
+                        g(z(SchedulingIndex::kAlpha) * units::kRadToDeg), g(z(SchedulingIndex::kSpeed)), g(z(SchedulingIndex::kAltitude)), kStateNames[static_cast<size_t>(r)],
                         g(d.value[p](r)), g(d.f[p](r, 0)), g(d.f[p](r, 1)), g(d.f[p](r, 2)), g(d.f_eq(r, 0)),
                         g(d.f_eq(r, 1)), g(d.f_eq(r, 2)), g(d.eps[p](r)), g(d.equality_residual[p](r)),
                         to_string(d.status[p][static_cast<size_t>(r)]), static_cast<int>(d.degenerate[p]),

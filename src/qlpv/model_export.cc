@@ -132,9 +132,9 @@ LpvExport make_lpv_export(const StateTransformationModel& model, const Schedulin
       b.row(kWRows[i]) = m.b2.row(static_cast<Eigen::Index>(i));
     }
     StateVectord x = StateVectord::Zero();
-    x(StateIndex::kAlpha) = z(0);
-    x(StateIndex::kSpeed) = z(1);
-    x(StateIndex::kAltitude) = z(2);
+    x(StateIndex::kAlpha) = z(SchedulingIndex::kAlpha);
+    x(StateIndex::kSpeed) = z(SchedulingIndex::kSpeed);
+    x(StateIndex::kAltitude) = z(SchedulingIndex::kAltitude);
     x(StateIndex::kPitchRate) = m.trim.w_eq(0);
     x(StateIndex::kPitch) = m.trim.w_eq(1);
     e.x_eq[p] = x;

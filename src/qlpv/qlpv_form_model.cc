@@ -123,9 +123,9 @@ QlpvFormMatrices qlpv_form_matrices(const Aircraft& ac, const AeroOptions& opt,
   constexpr int kN = 2 + kNumInputs;
   using Ad = AutoDiffN<kN>;
   StateVector<Ad> xa;
-  xa(StateIndex::kAlpha) = Ad(z(0));
-  xa(StateIndex::kSpeed) = Ad(z(1));
-  xa(StateIndex::kAltitude) = Ad(z(2));
+  xa(StateIndex::kAlpha) = Ad(z(SchedulingIndex::kAlpha));
+  xa(StateIndex::kSpeed) = Ad(z(SchedulingIndex::kSpeed));
+  xa(StateIndex::kAltitude) = Ad(z(SchedulingIndex::kAltitude));
   xa(StateIndex::kPitchRate) = make_variable<Ad>(q_eq, kN, 0);
   xa(StateIndex::kPitch) = make_variable<Ad>(theta_eq, kN, 1);
   InputVector<Ad> ua;

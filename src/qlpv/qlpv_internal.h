@@ -28,9 +28,9 @@ inline Eigen::Vector2d non_scheduling_of(const StateVectord& x) {
 /// The state with scheduling part z and non-scheduling part w.
 inline StateVectord state_of(const Eigen::Vector3d& z, const Eigen::Vector2d& w) {
   StateVectord x;
-  x(StateIndex::kAlpha) = z(0);
-  x(StateIndex::kSpeed) = z(1);
-  x(StateIndex::kAltitude) = z(2);
+  x(StateIndex::kAlpha) = z(SchedulingIndex::kAlpha);
+  x(StateIndex::kSpeed) = z(SchedulingIndex::kSpeed);
+  x(StateIndex::kAltitude) = z(SchedulingIndex::kAltitude);
   x(StateIndex::kPitchRate) = w(0);
   x(StateIndex::kPitch) = w(1);
   return x;

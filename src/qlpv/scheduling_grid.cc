@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "aerolpv/core/error.h"
+#include "aerolpv/model/state.h"
 
 namespace aerolpv {
 
@@ -49,15 +50,15 @@ Eigen::Vector3d SchedulingGrid::point(size_t p) const {
 }
 
 bool SchedulingGrid::contains(const Eigen::Vector3d& z) const {
-  return z(0) >= alpha_rad.front() && z(0) <= alpha_rad.back() && z(1) >= speed_m_s.front() &&
-         z(1) <= speed_m_s.back() && z(2) >= altitude_m.front() && z(2) <= altitude_m.back();
+  return z(SchedulingIndex::kAlpha) >= alpha_rad.front() && z(SchedulingIndex::kAlpha) <= alpha_rad.back() && z(SchedulingIndex::kSpeed) >= speed_m_s.front() &&
+         z(SchedulingIndex::kSpeed) <= speed_m_s.back() && z(SchedulingIndex::kAltitude) >= altitude_m.front() && z(SchedulingIndex::kAltitude) <= altitude_m.back();
 }
 
 GridCell locate_cell(const std::vector<double>& alpha_rad, const std::vector<double>& speed_m_s,
                      const std::vector<double>& altitude_m, const Eigen::Vector3d& z) {
-  const AxisPosition pa = locate_on_axis(alpha_rad, z(0));
-  const AxisPosition pv = locate_on_axis(speed_m_s, z(1));
-  const AxisPosition ph = locate_on_axis(altitude_m, z(2));
+  const AxisPosition pa = locate_on_axis(alpha_rad, z(SchedulingIndex::kAlpha));
+  const AxisPosition pv = locate_on_axis(speed_m_s, z(SchedulingIndex::kSpeed));
+  const AxisPosition ph = locate_on_axis(altitude_m, z(SchedulingIndex::kAltitude));
   const auto index = [&](size_t i, size_t j, size_t k) {
     return i + alpha_rad.size() * (j + speed_m_s.size() * k);
   };

@@ -38,7 +38,7 @@ void record_trim_failure(TrimFailurePolicy policy, double t_s, const Eigen::Vect
   if (policy == TrimFailurePolicy::kStop && !diag.stop_requested) {
     diag.stop_requested = true;
     diag.stop_message = fmt::format("trim failed at t = {:.2f} s, alpha {:.2f} deg, V {:.1f} m/s, h {:.0f} m: {}",
-                                    t_s, z(0) * units::kRadToDeg, z(1), z(2), reason);
+                                    t_s, z(SchedulingIndex::kAlpha) * units::kRadToDeg, z(SchedulingIndex::kSpeed), z(SchedulingIndex::kAltitude), reason);
   }
 }
 

@@ -88,6 +88,25 @@ TEST(DerivativesCli, Cr2144AndInterpolationFlagsAndBreakpointReport) {
   }
 }
 
+TEST(DerivativesCli, TheFunctionSubstitutionGammaFlagIsRenamed) {
+  // --gamma in simulate/compare/export/reproduce was the LP band; it is now
+  // --fs-gamma, and the old name says so (one line, exit 2, no output).
+  for (const std::string cmd : {"compare --alpha 2.29 --speed 203 --altitude 7000 --models nonlinear,function",
+                                "reproduce --out /nonexistent/aerolpv-x --no-figures"}) {
+    const CliRun r = run(cmd + " --gamma 0.1");
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("--fs-gamma"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const CliRun ok = run("compare --alpha 2.29 --speed 203 --altitude 7000 --models nonlinear,function --duration 2 "
+                        "--fs-gamma 0.2 --json");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  // --gamma keeps its meaning in trim: the flight-path angle.
+  const CliRun t = run("trim --mode climb --speed 200 --altitude 7000 --gamma 2 --json");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NEAR(nlohmann::json::parse(t.out)["gamma_deg"].get<double>(), 2.0, 1e-9);
+}
+
 TEST(DerivativesCli, LinearizeAcceptsEveryStraightTrimModeAndMach) {
   const CliRun r = run("linearize --mode conventional --mach 0.8 --altitude 6096 --aero complete --json");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -125,9 +125,7 @@ template <>
 struct EnumNames<ExperimentStatus> {
   static constexpr std::string_view kWhat = "experiment status";
   static constexpr std::array<std::pair<ExperimentStatus, std::string_view>, 4> kNames{{
-      {ExperimentStatus::kOk, "ok"},
-      {ExperimentStatus::kPartial, "partial"},
-      {ExperimentStatus::kFailed, "failed"},
+      {ExperimentStatus::kOk, "ok"}, {ExperimentStatus::kPartial, "partial"}, {ExperimentStatus::kFailed, "failed"},
       {ExperimentStatus::kSkipped, "skipped"}}};
 };
 /// `ok`, `partial`, `failed`, `skipped`.

@@ -70,14 +70,10 @@ template <>
 struct EnumNames<LpvExportFormat> {
   static constexpr std::string_view kWhat = "export format";
   static constexpr std::array<std::pair<LpvExportFormat, std::string_view>, 4> kNames{{
-      {LpvExportFormat::kMat5, "mat"},
-      {LpvExportFormat::kMat73, "mat73"},
-      {LpvExportFormat::kJson, "json"},
+      {LpvExportFormat::kMat5, "mat"}, {LpvExportFormat::kMat73, "mat73"}, {LpvExportFormat::kJson, "json"},
       {LpvExportFormat::kCsv, "csv"}}};
   static constexpr std::array<std::pair<LpvExportFormat, std::string_view>, 3> kAliases{{
-      {LpvExportFormat::kMat5, "mat5"},
-      {LpvExportFormat::kMat5, "v5"},
-      {LpvExportFormat::kMat73, "v7.3"}}};
+      {LpvExportFormat::kMat5, "mat5"}, {LpvExportFormat::kMat5, "v5"}, {LpvExportFormat::kMat73, "v7.3"}}};
 };
 
 /// `mat`, `mat73`, `json`, `csv`.

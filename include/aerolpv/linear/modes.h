@@ -78,9 +78,7 @@ template <>
 struct EnumNames<ModeKind> {
   static constexpr std::string_view kWhat = "mode kind";
   static constexpr std::array<std::pair<ModeKind, std::string_view>, 3> kNames{{
-      {ModeKind::kShortPeriod, "short_period"},
-      {ModeKind::kPhugoid, "phugoid"},
-      {ModeKind::kHeight, "height"}}};
+      {ModeKind::kShortPeriod, "short_period"}, {ModeKind::kPhugoid, "phugoid"}, {ModeKind::kHeight, "height"}}};
 };
 
 /// `short_period`, `phugoid`, `height`.

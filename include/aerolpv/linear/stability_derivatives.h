@@ -87,8 +87,7 @@ template <>
 struct EnumNames<DerivativeAxes> {
   static constexpr std::string_view kWhat = "derivative axes";
   static constexpr std::array<std::pair<DerivativeAxes, std::string_view>, 2> kNames{{
-      {DerivativeAxes::kBody, "body"},
-      {DerivativeAxes::kStability, "stability"}}};
+      {DerivativeAxes::kBody, "body"}, {DerivativeAxes::kStability, "stability"}}};
 };
 
 /// "body" or "stability".

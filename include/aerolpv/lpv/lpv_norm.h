@@ -72,10 +72,8 @@ template <>
 struct EnumNames<lpv::LpvNormStatus> {
   static constexpr std::string_view kWhat = "LPV norm status";
   static constexpr std::array<std::pair<lpv::LpvNormStatus, std::string_view>, 4> kNames{{
-      {lpv::LpvNormStatus::kBounded, "bounded"},
-      {lpv::LpvNormStatus::kUnstableNode, "unstable_node"},
-      {lpv::LpvNormStatus::kInfeasible, "infeasible"},
-      {lpv::LpvNormStatus::kSolverFailure, "solver_failure"}}};
+      {lpv::LpvNormStatus::kBounded, "bounded"}, {lpv::LpvNormStatus::kUnstableNode, "unstable_node"},
+      {lpv::LpvNormStatus::kInfeasible, "infeasible"}, {lpv::LpvNormStatus::kSolverFailure, "solver_failure"}}};
 };
 }  // namespace aerolpv
 namespace aerolpv::lpv {

@@ -95,10 +95,8 @@ template <>
 struct EnumNames<lpv::SynthesisStatus> {
   static constexpr std::string_view kWhat = "synthesis status";
   static constexpr std::array<std::pair<lpv::SynthesisStatus, std::string_view>, 4> kNames{{
-      {lpv::SynthesisStatus::kVerified, "verified"},
-      {lpv::SynthesisStatus::kNotVerified, "not_verified"},
-      {lpv::SynthesisStatus::kInfeasible, "infeasible"},
-      {lpv::SynthesisStatus::kSolverFailure, "solver_failure"}}};
+      {lpv::SynthesisStatus::kVerified, "verified"}, {lpv::SynthesisStatus::kNotVerified, "not_verified"},
+      {lpv::SynthesisStatus::kInfeasible, "infeasible"}, {lpv::SynthesisStatus::kSolverFailure, "solver_failure"}}};
 };
 }  // namespace aerolpv
 namespace aerolpv::lpv {

@@ -27,6 +27,19 @@ struct StateIndex {
   static constexpr int kAltitude = 4;   ///< altitude h, m
 };
 
+/// Indices into the quasi-LPV scheduling vector z = [alpha, V, h] (rad, m/s, m).
+struct SchedulingIndex {
+  static constexpr int kAlpha = 0;     ///< angle of attack, rad
+  static constexpr int kSpeed = 1;     ///< true airspeed, m/s
+  static constexpr int kAltitude = 2;  ///< altitude, m
+};
+
+/// Indices into the non-scheduling vector w = [q, theta] (rad/s, rad).
+struct NonSchedulingIndex {
+  static constexpr int kPitchRate = 0;  ///< q, rad/s
+  static constexpr int kPitch = 1;      ///< theta, rad
+};
+
 /// Indices into an input vector.
 struct InputIndex {
   static constexpr int kElevator = 0;    ///< elevator delta_e (inboard = outboard), rad, + trailing edge down

@@ -75,8 +75,7 @@ template <>
 struct EnumNames<DecompositionMethod> {
   static constexpr std::string_view kWhat = "decomposition method";
   static constexpr std::array<std::pair<DecompositionMethod, std::string_view>, 2> kNames{{
-      {DecompositionMethod::kPerPoint, "per-point"},
-      {DecompositionMethod::kGlobal, "global"}}};
+      {DecompositionMethod::kPerPoint, "per-point"}, {DecompositionMethod::kGlobal, "global"}}};
 };
 
 /// `per-point`, `global`.

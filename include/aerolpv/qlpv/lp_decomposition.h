@@ -133,11 +133,8 @@ template <>
 struct EnumNames<LpStatus> {
   static constexpr std::string_view kWhat = "LP status";
   static constexpr std::array<std::pair<LpStatus, std::string_view>, 6> kNames{{
-      {LpStatus::Optimal, "Optimal"},
-      {LpStatus::Degenerate, "Degenerate"},
-      {LpStatus::Infeasible, "Infeasible"},
-      {LpStatus::Unbounded, "Unbounded"},
-      {LpStatus::IterationLimit, "IterationLimit"},
+      {LpStatus::Optimal, "Optimal"}, {LpStatus::Degenerate, "Degenerate"}, {LpStatus::Infeasible, "Infeasible"},
+      {LpStatus::Unbounded, "Unbounded"}, {LpStatus::IterationLimit, "IterationLimit"},
       {LpStatus::SolverError, "SolverError"}}};
 };
 

@@ -39,8 +39,7 @@ template <>
 struct EnumNames<TrimFailurePolicy> {
   static constexpr std::string_view kWhat = "trim failure policy";
   static constexpr std::array<std::pair<TrimFailurePolicy, std::string_view>, 2> kNames{{
-      {TrimFailurePolicy::kStop, "stop"},
-      {TrimFailurePolicy::kContinue, "continue"}}};
+      {TrimFailurePolicy::kStop, "stop"}, {TrimFailurePolicy::kContinue, "continue"}}};
 };
 
 /// Which trims count as failures.
@@ -53,8 +52,7 @@ template <>
 struct EnumNames<TrimFailureCriterion> {
   static constexpr std::string_view kWhat = "trim failure criterion";
   static constexpr std::array<std::pair<TrimFailureCriterion, std::string_view>, 2> kNames{{
-      {TrimFailureCriterion::kNotAcceptable, "unacceptable"},
-      {TrimFailureCriterion::kNotConverged, "unconverged"}}};
+      {TrimFailureCriterion::kNotAcceptable, "unacceptable"}, {TrimFailureCriterion::kNotConverged, "unconverged"}}};
 };
 
 /// `stop`, `continue`.

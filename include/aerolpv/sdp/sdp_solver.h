@@ -43,13 +43,10 @@ template <>
 struct EnumNames<sdp::SdpStatus> {
   static constexpr std::string_view kWhat = "SDP status";
   static constexpr std::array<std::pair<sdp::SdpStatus, std::string_view>, 7> kNames{{
-      {sdp::SdpStatus::kOptimal, "optimal"},
-      {sdp::SdpStatus::kFeasible, "feasible"},
-      {sdp::SdpStatus::kInfeasible, "infeasible"},
-      {sdp::SdpStatus::kUnbounded, "unbounded"},
+      {sdp::SdpStatus::kOptimal, "optimal"}, {sdp::SdpStatus::kFeasible, "feasible"},
+      {sdp::SdpStatus::kInfeasible, "infeasible"}, {sdp::SdpStatus::kUnbounded, "unbounded"},
       {sdp::SdpStatus::kNumericalFailure, "numerical_failure"},
-      {sdp::SdpStatus::kIterationLimit, "iteration_limit"},
-      {sdp::SdpStatus::kNotSolved, "not_solved"}}};
+      {sdp::SdpStatus::kIterationLimit, "iteration_limit"}, {sdp::SdpStatus::kNotSolved, "not_solved"}}};
 };
 }  // namespace aerolpv
 namespace aerolpv::sdp {

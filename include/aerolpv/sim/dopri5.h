@@ -55,8 +55,7 @@ template <>
 struct EnumNames<Dopri5Status> {
   static constexpr std::string_view kWhat = "DOPRI5 status";
   static constexpr std::array<std::pair<Dopri5Status, std::string_view>, 3> kNames{{
-      {Dopri5Status::kOk, "ok"},
-      {Dopri5Status::kStepSizeCollapse, "step_size_collapse"},
+      {Dopri5Status::kOk, "ok"}, {Dopri5Status::kStepSizeCollapse, "step_size_collapse"},
       {Dopri5Status::kNonFinite, "non_finite"}}};
 };
 

@@ -45,8 +45,7 @@ template <>
 struct EnumNames<Rk4Status> {
   static constexpr std::string_view kWhat = "RK4 status";
   static constexpr std::array<std::pair<Rk4Status, std::string_view>, 2> kNames{{
-      {Rk4Status::kOk, "ok"},
-      {Rk4Status::kNonFinite, "non_finite"}}};
+      {Rk4Status::kOk, "ok"}, {Rk4Status::kNonFinite, "non_finite"}}};
 };
 
 /// Machine-readable name of an Rk4Status (`ok`, `non_finite`).

@@ -38,8 +38,7 @@ template <>
 struct EnumNames<IntegratorKind> {
   static constexpr std::string_view kWhat = "integrator";
   static constexpr std::array<std::pair<IntegratorKind, std::string_view>, 2> kNames{{
-      {IntegratorKind::kDopri5, "dopri5"},
-      {IntegratorKind::kRk4, "rk4"}}};
+      {IntegratorKind::kDopri5, "dopri5"}, {IntegratorKind::kRk4, "rk4"}}};
 };
 
 /// `dopri5` or `rk4`.
@@ -87,11 +86,9 @@ template <>
 struct EnumNames<SimulationStatus> {
   static constexpr std::string_view kWhat = "simulation status";
   static constexpr std::array<std::pair<SimulationStatus, std::string_view>, 5> kNames{{
-      {SimulationStatus::kCompleted, "completed"},
-      {SimulationStatus::kStoppedByModel, "stopped_by_model"},
+      {SimulationStatus::kCompleted, "completed"}, {SimulationStatus::kStoppedByModel, "stopped_by_model"},
       {SimulationStatus::kStepSizeCollapse, "step_size_collapse"},
-      {SimulationStatus::kNonFiniteState, "non_finite_state"},
-      {SimulationStatus::kInterrupted, "interrupted"}}};
+      {SimulationStatus::kNonFiniteState, "non_finite_state"}, {SimulationStatus::kInterrupted, "interrupted"}}};
 };
 
 /// `completed`, `stopped_by_model`, `step_size_collapse`, `non_finite_state`, `interrupted`.

@@ -57,17 +57,11 @@ template <>
 struct EnumNames<TrimMode> {
   static constexpr std::string_view kWhat = "trim mode";
   static constexpr std::array<std::pair<TrimMode, std::string_view>, 4> kNames{{
-      {TrimMode::kPaper, "paper"},
-      {TrimMode::kConventional, "conventional"},
-      {TrimMode::kClimb, "climb"},
+      {TrimMode::kPaper, "paper"}, {TrimMode::kConventional, "conventional"}, {TrimMode::kClimb, "climb"},
       {TrimMode::kPullUp, "pull-up"}}};
   static constexpr std::array<std::pair<TrimMode, std::string_view>, 6> kAliases{{
-      {TrimMode::kPaper, "level-at-alpha"},
-      {TrimMode::kConventional, "level"},
-      {TrimMode::kClimb, "descent"},
-      {TrimMode::kPullUp, "pullup"},
-      {TrimMode::kPullUp, "push-over"},
-      {TrimMode::kPullUp, "pushover"}}};
+      {TrimMode::kPaper, "level-at-alpha"}, {TrimMode::kConventional, "level"}, {TrimMode::kClimb, "descent"},
+      {TrimMode::kPullUp, "pullup"}, {TrimMode::kPullUp, "push-over"}, {TrimMode::kPullUp, "pushover"}}};
 };
 
 /// The pitch effector held fixed in the alpha-free modes.
@@ -80,8 +74,7 @@ template <>
 struct EnumNames<FixedEffector> {
   static constexpr std::string_view kWhat = "fixed effector";
   static constexpr std::array<std::pair<FixedEffector, std::string_view>, 2> kNames{{
-      {FixedEffector::kElevator, "elevator"},
-      {FixedEffector::kStabilizer, "stabilizer"}}};
+      {FixedEffector::kElevator, "elevator"}, {FixedEffector::kStabilizer, "stabilizer"}}};
   static constexpr std::array<std::pair<FixedEffector, std::string_view>, 1> kAliases{{
       {FixedEffector::kStabilizer, "stabiliser"}}};
 };

@@ -32,22 +32,12 @@
 
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/state.h"
 #include "aerolpv/trim/trim.h"
 
 namespace aerolpv {
 
-/// Indices into the scheduling vector z = [alpha, V, h] (rad, m/s, m).
-struct SchedulingIndex {
-  static constexpr int kAlpha = 0;     ///< angle of attack, rad
-  static constexpr int kSpeed = 1;     ///< true airspeed, m/s
-  static constexpr int kAltitude = 2;  ///< altitude, m
-};
-
-/// Indices into the non-scheduling vector w = [q, theta] (rad/s, rad).
-struct NonSchedulingIndex {
-  static constexpr int kPitchRate = 0;  ///< q, rad/s
-  static constexpr int kPitch = 1;      ///< theta, rad
-};
+/// SchedulingIndex and NonSchedulingIndex (z = [alpha, V, h], w = [q, theta]) are in model/state.h.
 
 /// The trim functions and their derivatives at one z.
 struct TrimFunctionValue {

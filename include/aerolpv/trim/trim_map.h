@@ -53,14 +53,10 @@ template <>
 struct EnumNames<TrimMapReason> {
   static constexpr std::string_view kWhat = "trim map reason";
   static constexpr std::array<std::pair<TrimMapReason, std::string_view>, 9> kNames{{
-      {TrimMapReason::kAcceptable, "acceptable"},
-      {TrimMapReason::kNotConverged, "not_converged"},
-      {TrimMapReason::kElevatorLimit, "elevator_limit"},
-      {TrimMapReason::kStabilizerLimit, "stabilizer_limit"},
-      {TrimMapReason::kThrustMax, "thrust_max"},
-      {TrimMapReason::kThrustIdle, "thrust_idle"},
-      {TrimMapReason::kAlphaRange, "alpha_range"},
-      {TrimMapReason::kMachRange, "mach_range"},
+      {TrimMapReason::kAcceptable, "acceptable"}, {TrimMapReason::kNotConverged, "not_converged"},
+      {TrimMapReason::kElevatorLimit, "elevator_limit"}, {TrimMapReason::kStabilizerLimit, "stabilizer_limit"},
+      {TrimMapReason::kThrustMax, "thrust_max"}, {TrimMapReason::kThrustIdle, "thrust_idle"},
+      {TrimMapReason::kAlphaRange, "alpha_range"}, {TrimMapReason::kMachRange, "mach_range"},
       {TrimMapReason::kNotComputed, "not_computed"}}};
 };
 

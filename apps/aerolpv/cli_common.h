@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/qlpv/model_factory.h"
@@ -62,7 +63,8 @@ struct IntegratorFlags {
 /// `compare`): `--trim-alpha --trim-speed --trim-altitude` (default: the
 /// flight point), `--fs-gamma --decomposition --lambda --on-trim-failure`.
 struct ModelFlags {
-  double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
+  double trim_alpha_deg = PaperPoint::kAlphaDeg, trim_speed_m_s = PaperPoint::kSpeed_m_s,
+         trim_altitude_m = PaperPoint::kAltitude_m;
   double fs_gamma = 0.1, lambda = 1e-3;
   std::string decomposition = "per-point";
   std::string on_trim_failure = "continue";
@@ -84,9 +86,9 @@ void add_fs_gamma_flag(CLI::App* app, double* gamma);
 
 /// The flight point `(alpha, V, h)` in user units.
 struct FlightPointOptions {
-  double alpha_deg = 2.29;
-  double speed_m_s = 203.0;
-  double altitude_m = 7000.0;
+  double alpha_deg = PaperPoint::kAlphaDeg;
+  double speed_m_s = PaperPoint::kSpeed_m_s;
+  double altitude_m = PaperPoint::kAltitude_m;
   void add_to(CLI::App* app, bool required);
 };
 

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/io/lpv_export.h"
@@ -21,7 +22,8 @@ Command register_export(CLI::App& app) {
     std::string model = "jacobian-grid";
     std::string format;
     std::string out;
-    double trim_alpha_deg = 2.29, trim_speed_m_s = 203.0, trim_altitude_m = 7000.0;
+    double trim_alpha_deg = PaperPoint::kAlphaDeg, trim_speed_m_s = PaperPoint::kSpeed_m_s,
+           trim_altitude_m = PaperPoint::kAltitude_m;
     double gamma = 0.1;
     bool json = false;
   };

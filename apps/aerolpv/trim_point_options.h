@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/trim/trim_request.h"
 #include "cli_common.h"
 
@@ -18,10 +19,10 @@ namespace aerolpv::cli {
 /// --pitch-rate --fixed --fixed-value`, in user units (deg, m/s, m).
 struct TrimPointOptions {
   std::string mode = "paper";
-  double alpha_deg = 2.29;
-  double speed_m_s = 203.0;
+  double alpha_deg = PaperPoint::kAlphaDeg;
+  double speed_m_s = PaperPoint::kSpeed_m_s;
   double mach = 0.0;
-  double altitude_m = 7000.0;
+  double altitude_m = PaperPoint::kAltitude_m;
   double gamma_deg = 0.0;
   double load_factor = 1.0;
   double pitch_rate_deg_s = 0.0;

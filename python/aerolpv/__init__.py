@@ -129,7 +129,7 @@ def default_aircraft() -> Aircraft:
 
 def paper_point():
     """The paper's trim point as a dict: alpha 2.29 deg, 203 m/s, 7000 m."""
-    return {"alpha_deg": 2.29, "speed_m_s": 203.0, "altitude_m": 7000.0}
+    return dict(_core._PAPER_TRIM_POINT)  # trim/paper_point.h
 
 
 #: The paper's input deflections 1-3 and the strong doublet (Table 1), as input specs.

@@ -7,13 +7,14 @@
 #include <fmt/format.h>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
-#include "bind_options.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
+#include "aerolpv/trim/paper_point.h"
 #include "bind_aircraft.h"
+#include "bind_options.h"
 
 namespace aerolpv::python {
 
@@ -89,6 +90,13 @@ void bind_aircraft(py::module_& m) {
   m.attr("STATE_NAMES") = names(kStateNames);
   m.attr("STATE_UNITS") = names(kStateUnits);
   m.attr("INPUT_NAMES") = names(kInputNames);
+  {
+    py::dict paper;  // trim/paper_point.h, the one definition
+    paper["alpha_deg"] = PaperPoint::kAlphaDeg;
+    paper["speed_m_s"] = PaperPoint::kSpeed_m_s;
+    paper["altitude_m"] = PaperPoint::kAltitude_m;
+    m.attr("_PAPER_TRIM_POINT") = paper;
+  }
   m.attr("INPUT_UNITS") = names(kInputUnits);
 
   // ------------------------------------------------------------ AeroOptions

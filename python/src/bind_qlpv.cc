@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/nonlinear_model.h"
@@ -616,8 +617,8 @@ void bind_qlpv(py::module_& m) {
         py::gil_scoped_release release;
         return std::make_shared<FunctionSubstitutionModel>(a.ptr, opt, o);
       },
-      py::arg("aircraft"), py::arg("aero") = "reduced", py::arg("trim_alpha_deg") = 2.29,
-      py::arg("trim_speed_m_s") = 203.0, py::arg("trim_altitude_m") = 7000.0, py::arg("gamma") = 0.1,
+      py::arg("aircraft"), py::arg("aero") = "reduced", py::arg("trim_alpha_deg") = PaperPoint::kAlphaDeg,
+      py::arg("trim_speed_m_s") = PaperPoint::kSpeed_m_s, py::arg("trim_altitude_m") = PaperPoint::kAltitude_m, py::arg("gamma") = 0.1,
       py::arg("method") = "per-point", py::arg("lambda_") = 1e-3, py::arg("alpha_deg") = py::none(),
       py::arg("speed_m_s") = py::none(), py::arg("altitude_m") = py::none(),
       py::arg("insert_trim_point") = true, py::arg("scales") = py::none(), py::arg("degenerate_tol") = 1e-12,

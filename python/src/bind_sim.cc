@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/analysis/error_index.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
@@ -334,8 +335,8 @@ void bind_sim(py::module_& m) {
         }
         return make_result(std::move(r), trim, ac.ptr, opt, model->name(), description);
       },
-      py::arg("model_name") = "nonlinear", py::arg("alpha_deg") = 2.29, py::arg("speed_m_s") = 203.0,
-      py::arg("altitude_m") = 7000.0, py::arg("inputs") = py::none(), py::arg("duration_s") = 60.0,
+      py::arg("model_name") = "nonlinear", py::arg("alpha_deg") = PaperPoint::kAlphaDeg,
+      py::arg("speed_m_s") = PaperPoint::kSpeed_m_s, py::arg("altitude_m") = PaperPoint::kAltitude_m, py::arg("inputs") = py::none(), py::arg("duration_s") = 60.0,
       py::arg("rate_hz") = 10.0, py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
       py::arg("integrator") = "dopri5", py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10,
       py::arg("max_step_s") = 1.0, py::arg("min_step_s") = 1e-10, py::arg("fixed_step_s") = 0.01,

@@ -25,6 +25,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/control/loop_margins.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
 #include "b747_lpv_control/design_model.h"
@@ -98,8 +99,8 @@ struct DesignSet {
 };
 
 /// The paper's point, the LTI design's trim: V = 203 m/s, h = 7000 m.
-inline constexpr double kPaperSpeed_m_s = 203.0;
-inline constexpr double kPaperAltitude_m = 7000.0;
+inline constexpr double kPaperSpeed_m_s = PaperPoint::kSpeed_m_s;
+inline constexpr double kPaperAltitude_m = PaperPoint::kAltitude_m;
 
 DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const DesignModel& design,
                              const Actuators& actuators, const DesignOptions& options);

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/analysis/error_index.h"
@@ -89,9 +90,9 @@ RunComparison compare_runs(const ModelRun& reference, const ModelRun& other, con
 struct ComparisonOptions {
   /// Models in make_model() names; the first is the reference (normally `nonlinear`).
   std::vector<std::string> models = {"nonlinear", "jacobian", "state", "function"};
-  double alpha_rad = 2.29 * units::kDegToRad;  ///< start trim (paper mode)
-  double speed_m_s = 203.0;
-  double altitude_m = 7000.0;
+  double alpha_rad = PaperPoint::kAlphaRad;  ///< start trim (paper mode)
+  double speed_m_s = PaperPoint::kSpeed_m_s;
+  double altitude_m = PaperPoint::kAltitude_m;
   InputSignals signals;                 ///< input increments on the trim controls
   std::vector<std::string> input_specs; ///< their specs, for the report
   SimulationOptions sim;                ///< the same grid for every model

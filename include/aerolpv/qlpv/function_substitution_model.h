@@ -65,6 +65,7 @@
 
 #include <memory>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/units.h"
@@ -78,9 +79,9 @@ namespace aerolpv {
 /// Options of FunctionSubstitutionModel. Default trim point: the paper's
 /// (alpha 2.29 deg, V 203 m/s, h 7000 m).
 struct FunctionSubstitutionOptions {
-  double trim_alpha_rad = 2.29 * units::kDegToRad;
-  double trim_speed_m_s = 203.0;
-  double trim_altitude_m = 7000.0;
+  double trim_alpha_rad = PaperPoint::kAlphaRad;
+  double trim_speed_m_s = PaperPoint::kSpeed_m_s;
+  double trim_altitude_m = PaperPoint::kAltitude_m;
   FunctionDecompositionOptions decomposition;  ///< grid, Gamma, LP method
   TrimOptions trim;                            ///< trim solver settings
 

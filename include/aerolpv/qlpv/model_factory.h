@@ -22,6 +22,7 @@
 #include <memory>
 #include <string_view>
 
+#include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/units.h"
@@ -39,9 +40,9 @@ inline constexpr std::array<std::string_view, 6> kModelNames = {"nonlinear", "ql
 
 /// Options of make_model(); each model uses the fields in the file's table.
 struct ModelFactoryOptions {
-  double trim_alpha_rad = 2.29 * units::kDegToRad;  ///< `--trim-alpha` (deg at the CLI)
-  double trim_speed_m_s = 203.0;                    ///< `--trim-speed`
-  double trim_altitude_m = 7000.0;                  ///< `--trim-altitude`
+  double trim_alpha_rad = PaperPoint::kAlphaRad;     ///< `--trim-alpha` (deg at the CLI)
+  double trim_speed_m_s = PaperPoint::kSpeed_m_s;    ///< `--trim-speed`
+  double trim_altitude_m = PaperPoint::kAltitude_m;  ///< `--trim-altitude`
   double gamma = 0.1;                               ///< Function Substitution band Gamma, >= 0
   DecompositionMethod decomposition_method = DecompositionMethod::kPerPoint;
   double lambda = 1e-3;                             ///< global LP smoothness weight, >= 0

@@ -54,6 +54,40 @@ void BM_ModelRhsValueAndJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_ModelRhsValueAndJacobian);
 
+// The complete model at 40,000 ft, Mach 0.80, with linear (arg 0) or
+// monotone-cubic (arg 1) table interpolation: the cost of the smooth option.
+void BM_ModelRhsCompleteInterpolation(benchmark::State& state) {
+  const Aircraft& ac = *aircraft();
+  AeroOptions aero;
+  aero.model = AeroModelKind::kComplete;
+  aero.interpolation = state.range(0) == 0 ? Interpolation::kLinear : Interpolation::kMonotoneCubic;
+  StateVectord x;
+  x << 0.07, 0.0, 236.0, 0.07, 12192.0;
+  const InputVectord u(0.0, 0.01, 50000.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    StateVectord f = longitudinal_derivatives<double>(ac, aero, x, u);
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_ModelRhsCompleteInterpolation)->Arg(0)->Arg(1)->ArgName("cubic");
+
+void BM_ModelJacobianCompleteInterpolation(benchmark::State& state) {
+  const Aircraft& ac = *aircraft();
+  AeroOptions aero;
+  aero.model = AeroModelKind::kComplete;
+  aero.interpolation = state.range(0) == 0 ? Interpolation::kLinear : Interpolation::kMonotoneCubic;
+  StateVectord x;
+  x << 0.07, 0.0, 236.0, 0.07, 12192.0;
+  const InputVectord u(0.0, 0.01, 50000.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    ModelJacobians j = model_jacobians(ac, aero, x, u);
+    benchmark::DoNotOptimize(j);
+  }
+}
+BENCHMARK(BM_ModelJacobianCompleteInterpolation)->Arg(0)->Arg(1)->ArgName("cubic");
+
 void BM_ModelSimulate60s(benchmark::State& state) {
   const NonlinearModel model(aircraft(), AeroOptions{});
   const InputSignals sig = parse_input_specs({"elevator=step:2:-0.5"}, ".");

@@ -17,15 +17,15 @@
 namespace aerolpv {
 namespace {
 
-using S = StateIndex;
+
 using Complex = std::complex<double>;
 constexpr double kLn2 = 0.69314718055994530942;
 
 /// Relative tolerance below which an imaginary part counts as zero.
 bool is_real(const Complex& l) { return std::abs(l.imag()) <= 1e-12 * std::max(1.0, std::abs(l)); }
 
-double short_period_score(const StateVectord& p) { return p(S::kAlpha) + p(S::kPitchRate); }
-double phugoid_score(const StateVectord& p) { return p(S::kSpeed) + p(S::kPitch); }
+double short_period_score(const StateVectord& p) { return p(StateIndex::kAlpha) + p(StateIndex::kPitchRate); }
+double phugoid_score(const StateVectord& p) { return p(StateIndex::kSpeed) + p(StateIndex::kPitch); }
 
 std::string format_eigenvalue(const Complex& l);
 
@@ -173,7 +173,7 @@ ModalAnalysis analyze_modes(const StateMatrix& a) {
   int height = -1;
   for (int k = 0; k < kNumStates; ++k) {
     if (!is_real(out.eigenvalues(k))) continue;
-    if (height < 0 || out.participation(S::kAltitude, k) > out.participation(S::kAltitude, height)) height = k;
+    if (height < 0 || out.participation(StateIndex::kAltitude, k) > out.participation(StateIndex::kAltitude, height)) height = k;
   }
   std::vector<int> rest;
   for (int k = 0; k < kNumStates; ++k) {

@@ -65,11 +65,12 @@ struct LookupCounter {
   bool record_breakpoints = false;
   std::vector<BreakpointHit> on_breakpoints;
 
-  void record(const std::string& table_name) {
+  [[gnu::noinline]] void record(const std::string& table_name) {
     if (clamped == 0) first_table = table_name;
     ++clamped;
   }
-  void record_breakpoint(const std::string& table_name, const std::string& axis_name, double value) {
+  [[gnu::noinline]] void record_breakpoint(const std::string& table_name, const std::string& axis_name,
+                                           double value) {
     for (const BreakpointHit& h : on_breakpoints) {
       if (h.table == table_name && h.axis == axis_name) return;
     }
@@ -246,17 +247,20 @@ class Table1D {
     }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
     const T t = detail::segment_weight(x_, s, x);
-    if (method == Interpolation::kMonotoneCubic) {
-      const int n = static_cast<int>(values_.size());
-      return detail::cubic_segment(x_.breakpoints, n, s.index,
-                                   [this](int k) { return values_[static_cast<size_t>(k)]; }, t);
-    }
+    if (method == Interpolation::kMonotoneCubic) return cubic(s.index, t);
     const double y0 = values_[static_cast<size_t>(s.index)];
     const double y1 = values_[static_cast<size_t>(s.index) + 1];
     return detail::lerp(y0, y1, t);
   }
 
  private:
+  // Out of line, so that the linear lookup stays small enough to inline.
+  template <class T>
+  [[gnu::noinline]] T cubic(int i, const T& t) const {
+    return detail::cubic_segment(x_.breakpoints, static_cast<int>(values_.size()), i,
+                                 [this](int k) { return values_[static_cast<size_t>(k)]; }, t);
+  }
+
   std::string name_;
   Axis x_;
   std::vector<double> values_;
@@ -309,9 +313,10 @@ class Table2D {
 
  private:
   /// Tensor-product monotone cubic: along the columns in each of the (at
-  /// most four) rows the row segment's slopes need, then along the rows.
+  /// most four) rows the row segment's slopes need, then along the rows. Out
+  /// of line, so that the linear lookup stays small enough to inline.
   template <class T>
-  T cubic(int i, int j, const T& tr, const T& tc) const {
+  [[gnu::noinline]] T cubic(int i, int j, const T& tr, const T& tc) const {
     const int nr = static_cast<int>(rows_.breakpoints.size());
     const int nc = static_cast<int>(cols_.breakpoints.size());
     const int lo = std::max(0, i - 1);

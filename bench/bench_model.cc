@@ -56,33 +56,32 @@ BENCHMARK(BM_ModelRhsValueAndJacobian);
 
 // The complete model at 40,000 ft, Mach 0.80, with linear (arg 0) or
 // monotone-cubic (arg 1) table interpolation: the cost of the smooth option.
-void BM_ModelRhsCompleteInterpolation(benchmark::State& state) {
-  const Aircraft& ac = *aircraft();
+struct CompleteAtMach08 {
   AeroOptions aero;
-  aero.model = AeroModelKind::kComplete;
-  aero.interpolation = state.range(0) == 0 ? Interpolation::kLinear : Interpolation::kMonotoneCubic;
   StateVectord x;
-  x << 0.07, 0.0, 236.0, 0.07, 12192.0;
-  const InputVectord u(0.0, 0.01, 50000.0);
+  InputVectord u{0.0, 0.01, 50000.0};
+  explicit CompleteAtMach08(const benchmark::State& state) {
+    aero.model = AeroModelKind::kComplete;
+    aero.interpolation = state.range(0) == 0 ? Interpolation::kLinear : Interpolation::kMonotoneCubic;
+    x << 0.07, 0.0, 236.0, 0.07, 12192.0;
+  }
+};
+
+void BM_ModelRhsCompleteInterpolation(benchmark::State& state) {
+  CompleteAtMach08 p(state);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    StateVectord f = longitudinal_derivatives<double>(ac, aero, x, u);
+    benchmark::DoNotOptimize(p.x);
+    StateVectord f = longitudinal_derivatives<double>(*aircraft(), p.aero, p.x, p.u);
     benchmark::DoNotOptimize(f);
   }
 }
 BENCHMARK(BM_ModelRhsCompleteInterpolation)->Arg(0)->Arg(1)->ArgName("cubic");
 
 void BM_ModelJacobianCompleteInterpolation(benchmark::State& state) {
-  const Aircraft& ac = *aircraft();
-  AeroOptions aero;
-  aero.model = AeroModelKind::kComplete;
-  aero.interpolation = state.range(0) == 0 ? Interpolation::kLinear : Interpolation::kMonotoneCubic;
-  StateVectord x;
-  x << 0.07, 0.0, 236.0, 0.07, 12192.0;
-  const InputVectord u(0.0, 0.01, 50000.0);
+  CompleteAtMach08 p(state);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    ModelJacobians j = model_jacobians(ac, aero, x, u);
+    benchmark::DoNotOptimize(p.x);
+    ModelJacobians j = model_jacobians(*aircraft(), p.aero, p.x, p.u);
     benchmark::DoNotOptimize(j);
   }
 }

@@ -76,27 +76,20 @@ std::shared_ptr<const Aircraft> AircraftOptions::load() const {
 }
 
 AeroOptions AircraftOptions::aero_options() const {
-  AeroOptions o;
-  o.model = parse_aero_model_kind(aero);
-  o.cruise_drag_correction = drag_correction;
-  o.cm_mach_correction = cm_correction;
-  o.cm_mach_slope_correction = cm_mach_slope_correction;
-  o.aeroelastic_increments = !no_aeroelastic;
-  o.load_factor_terms = !no_load_factor;
-  if (cr2144) {
-    if (aero == "reduced" && aero_flag != nullptr && aero_flag->count() > 0) {
-      throw InputError("--cr2144 is the complete model's configuration; it cannot be combined with --aero reduced");
-    }
-    const AeroOptions c = AeroOptions::cr2144_configuration();
-    o.model = c.model;
-    o.cruise_drag_correction = c.cruise_drag_correction;
-    o.cm_mach_correction = c.cm_mach_correction;
-    o.cm_mach_slope_correction = c.cm_mach_slope_correction;
-    o.load_factor_terms = c.load_factor_terms;
+  // --cr2144 starts from that configuration; the other flags add to it.
+  if (cr2144 && aero == "reduced" && aero_flag != nullptr && aero_flag->count() > 0) {
+    throw InputError("--cr2144 is the complete model's configuration; it cannot be combined with --aero reduced");
   }
-  o.alpha_dot_terms = !no_alpha_dot;
-  o.stabilizer_drag = !no_stabilizer_drag;
-  o.stabilizer_lift = !no_stabilizer_lift;
+  AeroOptions o = cr2144 ? AeroOptions::cr2144_configuration() : AeroOptions{};
+  if (!cr2144) o.model = parse_aero_model_kind(aero);
+  o.cruise_drag_correction = o.cruise_drag_correction || drag_correction;
+  o.cm_mach_correction = o.cm_mach_correction || cm_correction;
+  o.cm_mach_slope_correction = o.cm_mach_slope_correction || cm_mach_slope_correction;
+  o.aeroelastic_increments = o.aeroelastic_increments && !no_aeroelastic;
+  o.load_factor_terms = o.load_factor_terms && !no_load_factor;
+  o.alpha_dot_terms = o.alpha_dot_terms && !no_alpha_dot;
+  o.stabilizer_drag = o.stabilizer_drag && !no_stabilizer_drag;
+  o.stabilizer_lift = o.stabilizer_lift && !no_stabilizer_lift;
   o.interpolation = parse_enum<Interpolation>(interpolation);
   if (cm_correction && o.model == AeroModelKind::kReduced) {
     static bool warned = false;

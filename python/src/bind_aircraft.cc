@@ -90,6 +90,7 @@ void bind_aircraft(py::module_& m) {
   m.attr("STATE_NAMES") = names(kStateNames);
   m.attr("STATE_UNITS") = names(kStateUnits);
   m.attr("INPUT_NAMES") = names(kInputNames);
+  m.attr("INPUT_UNITS") = names(kInputUnits);
   {
     py::dict paper;  // trim/paper_point.h, the one definition
     paper["alpha_deg"] = PaperPoint::kAlphaDeg;
@@ -97,7 +98,6 @@ void bind_aircraft(py::module_& m) {
     paper["altitude_m"] = PaperPoint::kAltitude_m;
     m.attr("_PAPER_TRIM_POINT") = paper;
   }
-  m.attr("INPUT_UNITS") = names(kInputUnits);
 
   // ------------------------------------------------------------ AeroOptions
   // The fields, their docs, keyword construction, repr and to_dict/from_dict
@@ -112,14 +112,7 @@ void bind_aircraft(py::module_& m) {
       .def(py::init([](const std::string& model, py::kwargs kwargs) {
              AeroOptions o;
              o.model = parse_aero_model_kind(model);
-             py::object self = py::cast(&o, py::return_value_policy::reference);
-             for (const auto& [key, value] : kwargs) {
-               const std::string k = py::str(key);
-               if (!py::hasattr(self, k.c_str())) {
-                 throw py::type_error(fmt::format("AeroOptions: unknown option '{}'", k));
-               }
-               self.attr(k.c_str()) = value;
-             }
+             set_from_kwargs(o, kwargs);
              return o;
            }),
            py::arg("model"))

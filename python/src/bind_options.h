@@ -136,6 +136,21 @@ struct PropertyBinder {
 };
 }  // namespace options_detail
 
+/// Sets the fields named by `kwargs` on `options` through their bound
+/// properties (so each value is converted and range-checked as on
+/// assignment). @throws TypeError for a name that is no field.
+template <class T>
+void set_from_kwargs(T& options, const py::kwargs& kwargs) {
+  py::object self = py::cast(&options, py::return_value_policy::reference);
+  for (const auto& [key, value] : kwargs) {
+    const std::string k = py::str(key);
+    if (!py::hasattr(self, k.c_str())) {
+      throw py::type_error(fmt::format("{}: unknown option '{}'", py::str(self.get_type().attr("__name__")).cast<std::string>(), k));
+    }
+    self.attr(k.c_str()) = value;
+  }
+}
+
 template <SerializableOptions T>
 py::class_<T> bind_options(py::module_& m, const char* name, const char* doc) {
   // The class doc lists the fields.
@@ -147,14 +162,7 @@ py::class_<T> bind_options(py::module_& m, const char* name, const char* doc) {
   py::class_<T> cls(m, name, full.c_str());
   cls.def(py::init([](py::kwargs kwargs) {
     T options;
-    py::object self = py::cast(&options, py::return_value_policy::reference);
-    for (const auto& [key, value] : kwargs) {
-      const std::string k = py::str(key);
-      if (!py::hasattr(self, k.c_str())) {
-        throw py::type_error(fmt::format("{}: unknown option '{}'", py::str(self.get_type().attr("__name__")).cast<std::string>(), k));
-      }
-      self.attr(k.c_str()) = value;
-    }
+    set_from_kwargs(options, kwargs);
     return options;
   }));
   options_detail::PropertyBinder<T> binder{&cls};

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -74,18 +75,29 @@ std::vector<std::string> enum_name_list() {
   return out;
 }
 
+/// The enum named `text` (a name or an alias), or nothing.
+template <NamedEnum E>
+std::optional<E> find_enum(std::string_view text) {
+  for (const auto& [value, name] : EnumNames<E>::kNames) {
+    if (name == text) return value;
+  }
+  if constexpr (EnumWithAliases<E>) {
+    for (const auto& [value, name] : EnumNames<E>::kAliases) {
+      if (name == text) return value;
+    }
+  }
+  return std::nullopt;
+}
+
 /// The enum named `text` (a name or an alias). @throws InputError naming the
 /// allowed names and aliases.
 template <NamedEnum E>
 E parse_enum(std::string_view text) {
-  for (const auto& [value, name] : EnumNames<E>::kNames) {
-    if (name == text) return value;
-  }
+  if (const std::optional<E> e = find_enum<E>(text)) return *e;
   std::string aliases;
   if constexpr (EnumWithAliases<E>) {
-    for (const auto& [value, name] : EnumNames<E>::kAliases) {
-      if (name == text) return value;
-      aliases += (aliases.empty() ? "; aliases " : ", ") + std::string(name);
+    for (const auto& entry : EnumNames<E>::kAliases) {
+      aliases += (aliases.empty() ? "; aliases " : ", ") + std::string(entry.second);
     }
   }
   throw InputError(

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -79,16 +80,9 @@ class OptionsJsonReader {
       if (!v.is_string()) fail(path, v, "a file name (string)");
       *f.value = v.get<std::string>();
     } else if constexpr (NamedEnum<T>) {
-      const std::string allowed = fmt::format("one of {}", enum_choices<T>());
-      if (!v.is_string()) fail(path, v, allowed);
-      bool found = false;
-      for (const auto& [value, name] : EnumNames<T>::kNames) {
-        if (name == v.get<std::string>()) {
-          *f.value = value;
-          found = true;
-        }
-      }
-      if (!found) fail(path, v, allowed);
+      const std::optional<T> e = v.is_string() ? find_enum<T>(v.get<std::string>()) : std::nullopt;
+      if (!e) fail(path, v, fmt::format("one of {}", enum_choices<T>()));
+      *f.value = *e;
     } else {
       static_assert(std::is_same_v<T, std::string>, "unsupported option field type");
       if (!v.is_string()) fail(path, v, "a string");

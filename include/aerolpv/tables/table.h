@@ -128,6 +128,16 @@ bool varies(const T& x) {
   }
 }
 
+/// Records in `counter` (when it records breakpoints) that argument `x` of
+/// table `table` sits on a kink of `axis` (Axis::on_kink), if x varies.
+template <class T>
+void note_kink(LookupCounter& counter, const std::string& table, const Axis& axis, const T& x,
+               Interpolation method) {
+  if (counter.record_breakpoints && varies(x) && axis.on_kink(value_of(x), method)) {
+    counter.record_breakpoint(table, axis.name, value_of(x));
+  }
+}
+
 /// Interpolation weight t in [0, 1] within segment s (0 or 1 when clamped).
 template <class T>
 T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
@@ -181,8 +191,8 @@ T lerp(const A& a, const A& b, const T& t) {
 template <class Y>
 auto pchip_slope(const std::vector<double>& x, int n, int k, const Y& y) {
   using V = std::decay_t<decltype(y(0))>;
-  auto secant = [&](int j) -> V { return V((y(j + 1) - y(j)) / (x[static_cast<size_t>(j) + 1] - x[static_cast<size_t>(j)])); };
   auto h = [&](int j) { return x[static_cast<size_t>(j) + 1] - x[static_cast<size_t>(j)]; };
+  auto secant = [&](int j) -> V { return V((y(j + 1) - y(j)) / h(j)); };
   auto sign = [](double v) { return (v > 0.0) - (v < 0.0); };
   if (n == 2) return secant(0);
   auto edge = [&](double h0, double h1, const V& m0, const V& m1) -> V {
@@ -241,9 +251,7 @@ class Table1D {
     const Axis::Segment s = x_.find(value_of(x));
     if (counter) {
       if (s.below || s.above) counter->record(name_);
-      if (counter->record_breakpoints && detail::varies(x) && x_.on_kink(value_of(x), method)) {
-        counter->record_breakpoint(name_, x_.name, value_of(x));
-      }
+      detail::note_kink(*counter, name_, x_, x, method);
     }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
     const T t = detail::segment_weight(x_, s, x);
@@ -289,14 +297,8 @@ class Table2D {
     const Axis::Segment sc = cols_.find(value_of(c));
     if (counter) {
       if (sr.below || sr.above || sc.below || sc.above) counter->record(name_);
-      if (counter->record_breakpoints) {
-        if (detail::varies(r) && rows_.on_kink(value_of(r), method)) {
-          counter->record_breakpoint(name_, rows_.name, value_of(r));
-        }
-        if (detail::varies(c) && cols_.on_kink(value_of(c), method)) {
-          counter->record_breakpoint(name_, cols_.name, value_of(c));
-        }
-      }
+      detail::note_kink(*counter, name_, rows_, r, method);
+      detail::note_kink(*counter, name_, cols_, c, method);
     }
     const T tr = detail::segment_weight(rows_, sr, r);
     const T tc = detail::segment_weight(cols_, sc, c);

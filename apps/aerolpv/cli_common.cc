@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -102,18 +103,14 @@ AeroOptions AircraftOptions::aero_options() const {
   return o;
 }
 
-void IntegratorFlags::add_to(CLI::App* app, SimulationOptions* sim) {
-  app->add_option("--integrator", integrator, "dopri5 (adaptive, default) or rk4 (fixed step)")
-      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()));
-  app->add_option("--rtol", sim->rtol, "DOPRI5 relative tolerance")->capture_default_str();
-  app->add_option("--atol", sim->atol, "DOPRI5 absolute tolerance (state-scaled)")->capture_default_str();
-  app->add_option("--step", sim->fixed_step_s, "RK4 step, s")->capture_default_str();
+SimulationOptions SimulationFlags::options() const {
+  SimulationOptions o;
+  flags_.apply(&o, "SimulationOptions");
+  o.Validate();  // the limits between fields (samples, steps)
+  return o;
 }
 
-void IntegratorFlags::apply(SimulationOptions* sim) const { sim->integrator = parse_integrator_kind(integrator); }
-
-void add_fs_gamma_flag(CLI::App* app, double* gamma) {
-  app->add_option("--fs-gamma", *gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
+void add_retired_gamma_flag(CLI::App* app) {
   app->add_option_function<std::string>(
          "--gamma",
          [](const std::string&) {
@@ -125,32 +122,30 @@ void add_fs_gamma_flag(CLI::App* app, double* gamma) {
       ->group("");  // hidden
 }
 
-void ModelFlags::add_to(CLI::App* app) {
-  trim_alpha_ = app->add_option("--trim-alpha", trim_alpha_deg,
-                                "Function Substitution / eq. (31) trim point alpha, deg (default: --alpha)");
-  trim_speed_ = app->add_option("--trim-speed", trim_speed_m_s, "... trim point speed, m/s (default: --speed)");
-  trim_altitude_ =
-      app->add_option("--trim-altitude", trim_altitude_m, "... trim point altitude, m (default: --altitude)");
-  add_fs_gamma_flag(app, &fs_gamma);
-  app->add_option("--decomposition", decomposition, "Function Substitution LP: per-point or global")
-      ->capture_default_str();
-  app->add_option("--lambda", lambda, "Global LP smoothness weight (>= 0)")->capture_default_str();
-  app->add_option("--on-trim-failure", on_trim_failure,
-                  "Re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue")
-      ->check(CLI::IsMember(enum_name_list<TrimFailurePolicy>()))
-      ->capture_default_str();
+void add_fs_gamma_flag(CLI::App* app, double* gamma) {
+  app->add_option("--fs-gamma", *gamma, "Function Substitution tolerance Gamma (>= 0)")->capture_default_str();
+  add_retired_gamma_flag(app);
 }
 
-ModelFactoryOptions ModelFlags::factory_options(double alpha_deg, double speed_m_s, double altitude_m) const {
-  ModelFactoryOptions f;
-  f.trim_alpha_rad = (trim_alpha_->count() > 0 ? trim_alpha_deg : alpha_deg) * units::kDegToRad;
-  f.trim_speed_m_s = trim_speed_->count() > 0 ? trim_speed_m_s : speed_m_s;
-  f.trim_altitude_m = trim_altitude_->count() > 0 ? trim_altitude_m : altitude_m;
-  f.gamma = fs_gamma;
-  f.lambda = lambda;
-  f.decomposition_method = parse_decomposition_method(decomposition);
-  f.trim_failure_policy = parse_trim_failure_policy(on_trim_failure);
-  return f;
+namespace {
+/// function_grid's gamma, method and lambda are the factory's own fields.
+const std::set<std::string> kFactoryFlagsNotOffered = {"function-grid-gamma", "function-grid-method",
+                                                       "function-grid-lambda"};
+}  // namespace
+
+ModelFlags::ModelFlags(CLI::App* app) : flags_(app, "", "Model (quasi-LPV) options", kFactoryFlagsNotOffered) {
+  add_retired_gamma_flag(app);
+}
+
+ModelFactoryOptions ModelFlags::options_at(const FlightPoint& start) const {
+  ModelFactoryOptions o = factory_options_at({}, start);
+  flags_.apply(&o, "ModelFactoryOptions");
+  o.Validate();
+  return o;
+}
+
+FlightPoint FlightPointOptions::point() const {
+  return {alpha_deg * units::kDegToRad, speed_m_s, altitude_m};
 }
 
 void FlightPointOptions::add_to(CLI::App* app, bool required) {

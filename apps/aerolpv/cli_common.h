@@ -16,8 +16,10 @@
 #include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/pipeline/trimmed_simulation.h"
 #include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/simulator.h"
+#include "cli_options.h"
 
 namespace aerolpv::cli {
 
@@ -50,39 +52,42 @@ struct AircraftOptions {
   AeroOptions aero_options() const;
 };
 
-/// `--integrator --rtol --atol --step`, written into a SimulationOptions
-/// (`simulate`, `compare`).
-struct IntegratorFlags {
-  std::string integrator = "dopri5";
-  void add_to(CLI::App* app, SimulationOptions* sim);
-  /// Sets `sim->integrator` from --integrator (the tolerances are bound directly).
-  void apply(SimulationOptions* sim) const;
-};
-
-/// The options of the models that re-trim or decompose (`simulate`,
-/// `compare`): `--trim-alpha --trim-speed --trim-altitude` (default: the
-/// flight point), `--fs-gamma --decomposition --lambda --on-trim-failure`.
-struct ModelFlags {
-  double trim_alpha_deg = PaperPoint::kAlphaDeg, trim_speed_m_s = PaperPoint::kSpeed_m_s,
-         trim_altitude_m = PaperPoint::kAltitude_m;
-  double fs_gamma = 0.1, lambda = 1e-3;
-  std::string decomposition = "per-point";
-  std::string on_trim_failure = "continue";
-  void add_to(CLI::App* app);
-  /// The factory options, the trim point defaulting to (alpha_deg, V, h).
-  ModelFactoryOptions factory_options(double alpha_deg, double speed_m_s, double altitude_m) const;
+/// The simulation flags of `simulate` and `compare`, from SimulationOptions'
+/// schema: `--duration --rate --integrator --rtol --atol --max-step
+/// --min-step --step`.
+class SimulationFlags {
+ public:
+  explicit SimulationFlags(CLI::App* app) : flags_(app, "", "Simulation") {}
+  /// The defaults with the given flags applied, validated.
+  SimulationOptions options() const;
 
  private:
-  CLI::Option* trim_alpha_ = nullptr;
-  CLI::Option* trim_speed_ = nullptr;
-  CLI::Option* trim_altitude_ = nullptr;
+  OptionFlags<SimulationOptions> flags_;
+};
+
+/// The model flags of `simulate` and `compare`, from ModelFactoryOptions'
+/// schema: `--trim-alpha --trim-speed --trim-altitude` (default: the flight
+/// point), `--fs-gamma --decomposition --lambda --on-trim-failure`, the
+/// failure criteria and the grids (`--jacobian-grid-speed-m-s 150,200,...`).
+/// The old `--gamma` fails pointing to `--fs-gamma`.
+class ModelFlags {
+ public:
+  explicit ModelFlags(CLI::App* app);
+  /// The factory options: the trim point at `start` unless given, then the
+  /// given flags, validated.
+  ModelFactoryOptions options_at(const FlightPoint& start) const;
+
+ private:
+  OptionFlags<ModelFactoryOptions> flags_;
 };
 
 /// `--fs-gamma`, the Function Substitution tolerance Gamma, bound to `gamma`,
-/// and the old name `--gamma`, which now fails with a line pointing to
-/// `--fs-gamma` (`--gamma` is the flight-path angle of trim, linearize and
-/// derivatives).
+/// and the old name `--gamma` (add_retired_gamma_flag).
 void add_fs_gamma_flag(CLI::App* app, double* gamma);
+/// The old name `--gamma` of `--fs-gamma`, which now fails with a line
+/// pointing to `--fs-gamma` (`--gamma` is the flight-path angle of trim,
+/// linearize and derivatives). Hidden from --help.
+void add_retired_gamma_flag(CLI::App* app);
 
 /// The flight point `(alpha, V, h)` in user units.
 struct FlightPointOptions {
@@ -90,6 +95,8 @@ struct FlightPointOptions {
   double speed_m_s = PaperPoint::kSpeed_m_s;
   double altitude_m = PaperPoint::kAltitude_m;
   void add_to(CLI::App* app, bool required);
+  /// The point in SI.
+  FlightPoint point() const;
 };
 
 /// Set by SIGINT/SIGTERM; long commands poll it and stop cleanly.

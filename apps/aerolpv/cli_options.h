@@ -3,14 +3,19 @@
 /// `Serialize` (core/options_schema.h): one flag per field, named
 /// `--<prefix><field>` with `_` written `-` (nested Options add their name:
 /// `--sdp-gap-tolerance`), its help text from the field's doc, unit, range
-/// and default. The flags are parsed into a scratch copy; `apply()` then
-/// copies only the flags the user gave onto the target (so a flag overrides
-/// a value from a file, and an absent flag leaves it alone) and validates
-/// the result, naming the flag.
+/// and default; a field's `on_command_line` name replaces the derived one.
+/// Angles shown in degrees are given in degrees, number lists comma-separated
+/// (`--jacobian-grid-speed-m-s 150,200,250`). The flags are parsed into a
+/// scratch copy; `apply()` then copies only the flags the user gave onto the
+/// target (so a flag overrides a value from a file, or a default the command
+/// computed, and an absent flag leaves it alone) and validates the result,
+/// naming the field. Flags listed in `omit` are not offered.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <typeindex>
@@ -27,8 +32,9 @@ template <SerializableOptions T>
 class OptionFlags {
  public:
   /// Adds the flags of `T` to `app` (group `group` in --help).
-  OptionFlags(CLI::App* app, std::string prefix, std::string group) : scratch_(std::make_shared<T>()) {
-    Binder b{app, std::move(prefix), std::move(group), &bound_};
+  OptionFlags(CLI::App* app, std::string prefix, std::string group, std::set<std::string> omit = {})
+      : scratch_(std::make_shared<T>()) {
+    Binder b{app, std::move(prefix), std::move(group), &bound_, &omit};
     scratch_->Serialize(&b);
   }
 
@@ -58,30 +64,52 @@ class OptionFlags {
     std::string prefix;
     std::string group;
     std::vector<Bound>* bound;
+    const std::set<std::string>* omit;
 
     template <class F>
     void Visit(const Field<F>& f) {
       if constexpr (SerializableOptions<F>) {
-        Binder inner{app, prefix + flag_name(f.name) + "-", group, bound};
+        Binder inner{app, prefix + flag_name(f.name) + "-", group, bound, omit};
         f.value->Serialize(&inner);
       } else {
-        std::string help(f.doc);
+        const std::string flag = prefix + (f.flag.empty() ? flag_name(f.name) : std::string(f.flag));
+        if (std::is_same_v<F, Eigen::Vector3d> || omit->count(flag) > 0) {
+          bound->push_back({nullptr, f.value, std::type_index(typeid(F))});
+          return;
+        }
+        // The scratch holds the shown value (deg for an angle), so that the
+        // default printed in --help is what the user would type.
         if constexpr (std::is_arithmetic_v<F> && !std::is_same_v<F, bool>) {
-          help += fmt::format(" {}", describe_range(f));
+          *f.value = static_cast<F>(*f.value * f.to_display);
+        } else if constexpr (std::is_same_v<F, std::vector<double>>) {
+          for (double& v : *f.value) v *= f.to_display;
+        }
+        std::string help(f.doc);
+        const bool bounded = !std::isinf(f.min) || !std::isinf(f.max);
+        if constexpr (std::is_arithmetic_v<F> && !std::is_same_v<F, bool>) {
+          if (bounded) {
+            help += fmt::format(" {}", describe_range(f));
+          } else if (!f.unit.empty()) {
+            help += fmt::format(", {}", f.unit);
+          }
         } else if (!f.unit.empty()) {
           help += fmt::format(" [{}]", f.unit);
         }
-        const std::string flag = "--" + prefix + flag_name(f.name);
         CLI::Option* o = nullptr;
-        if constexpr (std::is_same_v<F, bool>) {
-          o = app->add_option(flag, *f.value, help + " (true/false)");
+        if constexpr (std::is_same_v<F, Eigen::Vector3d>) {
+          return;  // not offered (see above)
+        } else if constexpr (std::is_same_v<F, bool>) {
+          o = app->add_option("--" + flag, *f.value, help + " (true/false)");
         } else if constexpr (NamedEnum<F>) {
-          std::map<std::string, F> names;
-          for (const auto& [value, name] : EnumNames<F>::kNames) names.emplace(std::string(name), value);
-          o = app->add_option(flag, *f.value, help + fmt::format(" ({})", enum_choices<F>()))
-                  ->transform(CLI::CheckedTransformer(names));
+          // By name (CLI11 cannot assign an enum class directly).
+          F* target = f.value;
+          o = app->add_option_function<std::string>(
+                     "--" + flag, [target](const std::string& text) { *target = parse_enum<F>(text); }, help)
+                  ->check(CLI::IsMember(enum_name_list<F>()));
+        } else if constexpr (std::is_same_v<F, std::vector<double>>) {
+          o = app->add_option("--" + flag, *f.value, help + " (comma-separated)")->delimiter(',');
         } else {
-          o = app->add_option(flag, *f.value, help);
+          o = app->add_option("--" + flag, *f.value, help);
         }
         if constexpr (NamedEnum<F>) {
           o->default_str(std::string(enum_name(*f.value)))->group(group);
@@ -104,7 +132,16 @@ class OptionFlags {
       } else {
         const Bound& b = (*bound)[next++];
         if (b.type != std::type_index(typeid(F))) throw std::logic_error("OptionFlags: field order changed");
-        if (b.option->count() > 0) *f.value = *static_cast<const F*>(b.value);
+        if (b.option == nullptr || b.option->count() == 0) return;
+        const F& given = *static_cast<const F*>(b.value);
+        if constexpr (std::is_arithmetic_v<F> && !std::is_same_v<F, bool>) {
+          *f.value = static_cast<F>(given * f.from_display);
+        } else if constexpr (std::is_same_v<F, std::vector<double>>) {
+          *f.value = given;
+          for (double& v : *f.value) v *= f.from_display;
+        } else {
+          *f.value = given;
+        }
       }
     }
   };

@@ -4,8 +4,9 @@
 /// against the first model (the reference, normally `nonlinear`), with each
 /// run's status (a model that stopped early: its coverage and message).
 ///
-/// Path: parse options -> load aircraft -> analysis/model_comparison
-/// (trim, make_model per name, simulate in parallel, error_index) -> table or
+/// Path: flags (SimulationOptions and ModelFactoryOptions from their schemas)
+/// -> load aircraft -> analysis/model_comparison (pipeline/ trim_start, then
+/// make_model and simulate per name in parallel, error_index) -> table or
 /// one-line JSON; with --out-dir also one CSV per run (atomically).
 
 #include <filesystem>
@@ -30,9 +31,8 @@ Command register_compare(CLI::App& app) {
     FlightPointOptions point;
     std::vector<std::string> models = {"nonlinear", "jacobian", "state", "function"};
     std::vector<std::string> inputs;
-    IntegratorFlags integrator;
-    SimulationOptions sim;
-    ModelFlags model_flags;
+    std::unique_ptr<SimulationFlags> sim;
+    std::unique_ptr<ModelFlags> model_flags;
     int threads = 0;
     std::string out_dir;
     bool json = false;
@@ -51,11 +51,8 @@ Command register_compare(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--input", args->inputs,
                   "Input increment, repeatable (grammar of `simulate --help`), e.g. elevator=step:2:-0.5");
-  sub->add_option("--duration", args->sim.duration_s, "Simulated time, s")->capture_default_str();
-  sub->add_option("--rate", args->sim.output_rate_hz, "Output samples per second (the error index grid)")
-      ->capture_default_str();
-  args->integrator.add_to(sub, &args->sim);
-  args->model_flags.add_to(sub);
+  args->sim = std::make_unique<SimulationFlags>(sub);  // --rate: the error index grid too
+  args->model_flags = std::make_unique<ModelFlags>(sub);
   sub->add_option("--threads", args->threads, "Models simulated in parallel (0 = all cores)")->capture_default_str();
   sub->add_option("--out-dir", args->out_dir, "Also write one CSV per run, <dir>/<model>.csv (atomically)");
   sub->add_flag("--json", args->json, "Print one JSON object instead of the table");
@@ -63,13 +60,10 @@ Command register_compare(CLI::App& app) {
   auto run = [args]() {
     ComparisonOptions o;
     o.models = args->models;
-    o.alpha_rad = args->point.alpha_deg * units::kDegToRad;
-    o.speed_m_s = args->point.speed_m_s;
-    o.altitude_m = args->point.altitude_m;
+    o.start = args->point.point();
     o.input_specs = args->inputs;
-    o.sim = args->sim;
-    args->integrator.apply(&o.sim);
-    o.factory = args->model_flags.factory_options(args->point.alpha_deg, args->point.speed_m_s, args->point.altitude_m);
+    o.sim = args->sim->options();
+    o.factory = args->model_flags->options_at(o.start);
     o.threads = args->threads;
     o.Validate();
     const std::filesystem::path out_dir(args->out_dir);
@@ -87,9 +81,7 @@ Command register_compare(CLI::App& app) {
       return 130;
     }
     if (!result.trim.acceptable) {
-      std::cerr << "aerolpv: warning: starting from an unacceptable trim: " << result.trim.message;
-      for (const auto& v : result.trim.violations) std::cerr << "; " << v.describe();
-      std::cerr << std::endl;
+      std::cerr << "aerolpv: warning: starting from an unacceptable trim: " << trim_problems(result.trim) << std::endl;
     }
     if (!args->out_dir.empty()) {
       for (const ComparisonRow& r : result.rows) {

@@ -3,7 +3,7 @@
 /// `p = i + n_alpha (j + n_speed k)` (alpha fastest, as in
 /// qlpv/scheduling_grid.h) become arrays of shape `(n_alpha, n_speed,
 /// n_altitude, ...)`, the JSON export's nesting. Also the parser of the
-/// make_model options given as Python keywords.
+/// make_model options given from Python (a ModelFactoryOptions, a dict or keywords).
 #pragma once
 
 #include <vector>
@@ -62,14 +62,11 @@ inline Eigen::VectorXd as_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-/// make_model options from Python keywords: trim_alpha_deg, trim_speed_m_s,
-/// trim_altitude_m, gamma, decomposition_method ('per-point' | 'global'),
-/// lambda_, trim_failure_policy ('stop' | 'continue'), trim_failure_criterion
-/// ('unacceptable' | 'unconverged'), grid_failure_criterion (the same, for
-/// jacobian-grid), jacobian_grid (dict alpha_deg, speed_m_s,
-/// altitude_m), function_grid (dict alpha_deg, speed_m_s, altitude_m,
-/// insert_trim_point, scales, degenerate_tol, normalize).
-/// @throws InputError for an unknown key (listing the allowed ones) or a bad value.
-ModelFactoryOptions factory_options(const py::dict& kw);
+/// make_model options from Python: `options` a ModelFactoryOptions, a dict of
+/// its fields or None (then `defaults`), with `overrides` (keyword arguments)
+/// set on top; validated. @throws TypeError for an unknown field (listing
+/// them), InputError for a bad value (naming it).
+ModelFactoryOptions model_options_from(py::handle options, const py::dict& overrides,
+                                       const ModelFactoryOptions& defaults);
 
 }  // namespace aerolpv::python

@@ -179,7 +179,7 @@ void bind_io(py::module_& m) {
           if (d.contains(key)) throw InputError(fmt::format("lpv_export: give the grid either as {} or as alpha_deg/speed_m_s/altitude_m", key));
           d[key] = grid;
         }
-        const ModelFactoryOptions o = factory_options(d);
+        const ModelFactoryOptions o = model_options_from(py::none(), d, {});
         const AircraftHandle ac = aircraft ? *aircraft
                                            : py::module_::import("aerolpv").attr("default_aircraft")().cast<AircraftHandle>();
         py::gil_scoped_release release;

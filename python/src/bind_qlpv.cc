@@ -20,6 +20,7 @@
 #include "aerolpv/qlpv/state_transformation_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"
 #include "bind_grid.h"
+#include "bind_options.h"
 #include "bind_sim.h"
 
 namespace aerolpv::python {
@@ -56,104 +57,39 @@ std::vector<double> alpha_axis_rad(py::handle obj, const char* name) {
   return a;
 }
 
-/// Reads the `{alpha_deg, speed_m_s, altitude_m}` keys of a grid dict into axes.
-void read_grid_dict(const py::dict& d, const char* owner, std::vector<double>& alpha_rad,
-                    std::vector<double>& speed_m_s, std::vector<double>& altitude_m,
-                    const std::vector<std::string>& extra_keys = {}) {
-  for (auto item : d) {
-    const std::string k = py::str(item.first).cast<std::string>();
-    bool ok = k == "alpha_deg" || k == "speed_m_s" || k == "altitude_m";
-    for (const auto& e : extra_keys) ok = ok || k == e;
-    if (!ok) {
-      std::string allowed = "alpha_deg, speed_m_s, altitude_m";
-      for (const auto& e : extra_keys) allowed += ", " + e;
-      throw InputError(fmt::format("{}: unknown key '{}' (allowed: {})", owner, k, allowed));
-    }
-  }
-  if (d.contains("alpha_deg")) alpha_rad = alpha_axis_rad(d["alpha_deg"], "alpha_deg");
-  if (d.contains("speed_m_s")) speed_m_s = to_axis(d["speed_m_s"], "speed_m_s");
-  if (d.contains("altitude_m")) altitude_m = to_axis(d["altitude_m"], "altitude_m");
-}
-
-const std::vector<std::string>& factory_keys() {
-  static const std::vector<std::string> keys = {
-      "trim_alpha_deg", "trim_speed_m_s", "trim_altitude_m", "gamma", "decomposition_method",
-      "lambda_", "lambda", "trim_failure_policy", "trim_failure_criterion", "grid_failure_criterion",
-      "jacobian_grid", "function_grid"};
-  return keys;
-}
-
 }  // namespace
 
-ModelFactoryOptions factory_options(const py::dict& kw) {
-  ModelFactoryOptions o;
-  for (auto item : kw) {
-    const std::string k = py::str(item.first).cast<std::string>();
-    bool ok = false;
-    for (const auto& n : factory_keys()) ok = ok || n == k;
-    if (!ok) {
-      std::string allowed;
-      for (const auto& n : factory_keys()) allowed += (allowed.empty() ? "" : ", ") + n;
-      throw InputError(fmt::format("model option '{}' is unknown (allowed: {})", k, allowed));
-    }
-  }
-  auto number = [&](const char* k, double& out, double scale = 1.0) {
-    if (kw.contains(k)) out = finite(k, kw[k].cast<double>()) * scale;
-  };
-  number("trim_alpha_deg", o.trim_alpha_rad, kDegToRad);
-  number("trim_speed_m_s", o.trim_speed_m_s);
-  number("trim_altitude_m", o.trim_altitude_m);
-  number("gamma", o.gamma);
-  number("lambda", o.lambda);
-  number("lambda_", o.lambda);
-  if (kw.contains("decomposition_method")) {
-    o.decomposition_method = parse_decomposition_method(kw["decomposition_method"].cast<std::string>());
-  }
-  if (kw.contains("trim_failure_policy")) {
-    o.trim_failure_policy = parse_trim_failure_policy(kw["trim_failure_policy"].cast<std::string>());
-  }
-  if (kw.contains("trim_failure_criterion")) {
-    o.trim_failure_criterion = parse_trim_failure_criterion(kw["trim_failure_criterion"].cast<std::string>());
-  }
-  if (kw.contains("grid_failure_criterion")) {
-    o.grid_failure_criterion = parse_trim_failure_criterion(kw["grid_failure_criterion"].cast<std::string>());
-  }
-  if (kw.contains("jacobian_grid")) {
-    read_grid_dict(kw["jacobian_grid"].cast<py::dict>(), "jacobian_grid", o.jacobian_grid.alpha_rad,
-                   o.jacobian_grid.speed_m_s, o.jacobian_grid.altitude_m);
-  }
-  if (kw.contains("function_grid")) {
-    const py::dict g = kw["function_grid"].cast<py::dict>();
-    read_grid_dict(g, "function_grid", o.function_grid.alpha_rad, o.function_grid.speed_m_s,
-                   o.function_grid.altitude_m, {"insert_trim_point", "scales", "degenerate_tol", "normalize"});
-    if (g.contains("normalize")) o.function_grid.normalize = g["normalize"].cast<bool>();
-    if (g.contains("insert_trim_point")) o.function_grid.insert_trim_point = g["insert_trim_point"].cast<bool>();
-    if (g.contains("scales")) o.function_grid.scales = to_vector(g["scales"], "function_grid.scales", 3);
-    if (g.contains("degenerate_tol")) o.function_grid.degenerate_tol = g["degenerate_tol"].cast<double>();
-  }
-  o.jacobian_grid.Validate();
-  o.function_grid.Validate();
+ModelFactoryOptions model_options_from(py::handle options, const py::dict& overrides,
+                                       const ModelFactoryOptions& defaults) {
+  ModelFactoryOptions o = options_from(options, overrides, defaults, "model_options");
   o.Validate();
   return o;
 }
 
-ModelPtr make_named_model(const std::string& name, const AircraftHandle& aircraft,
-                          const AeroOptions& aero, const TrimResult& trim, const py::dict& kwargs) {
-  // The trim point of `function` / `qlpv-form` defaults to where the run starts.
-  py::dict kw = kwargs;
-  if (!kw.contains("trim_alpha_deg")) kw["trim_alpha_deg"] = trim.state.alpha_rad * units::kRadToDeg;
-  if (!kw.contains("trim_speed_m_s")) kw["trim_speed_m_s"] = trim.state.speed_m_s;
-  if (!kw.contains("trim_altitude_m")) kw["trim_altitude_m"] = trim.state.altitude_m;
-  const ModelFactoryOptions o = factory_options(kw);
-  std::unique_ptr<DynamicModel> m;
-  {
-    py::gil_scoped_release release;
-    m = make_model(name, aircraft.ptr, aero, o);
-  }
-  return ModelPtr(std::move(m));
+namespace {
+
+void bind_model_options(py::module_& m) {
+  bind_options<LpvGridOptions>(
+      m, "LpvGridOptions",
+      "The (alpha, V, h) grid of a gridded Jacobian model and the trim settings at its\n"
+      "nodes (qlpv/gridded_lpv_model.h). Axes strictly increasing; alpha in degrees.");
+  bind_options<FunctionDecompositionOptions>(
+      m, "FunctionDecompositionOptions",
+      "The Function Substitution decomposition (qlpv/function_decomposition.h): its grid\n"
+      "(alpha in degrees), the band gamma, per-point or global LPs, the LP scaling.");
+  bind_options<ModelFactoryOptions>(
+      m, "ModelFactoryOptions",
+      "Options of make_model() and simulate(model_options=...) (qlpv/model_factory.h): the\n"
+      "trim point of 'function' / 'qlpv-form' (a 'jacobian-grid' node), the Function\n"
+      "Substitution settings, the re-trimming models' failure policy and criteria, and the\n"
+      "two grids. The same fields as the CLI's model flags and the JSON form.\n"
+      "Example: ModelFactoryOptions(gamma=0.2, function_grid=dict(speed_m_s=[180, 200, 220]))");
 }
 
+}  // namespace
+
 void bind_qlpv(py::module_& m) {
+  bind_model_options(m);
   // ------------------------------------------------------------ LP decomposition
   py::class_<DecompositionPointResult>(
       m, "DecompositionPointResult",
@@ -633,10 +569,11 @@ void bind_qlpv(py::module_& m) {
 
   m.def(
       "make_model",
-      [](const std::string& name, std::optional<AircraftHandle> aircraft, py::handle aero, py::kwargs kw) -> ModelPtr {
+      [](const std::string& name, std::optional<AircraftHandle> aircraft, py::handle aero, py::handle options,
+         py::kwargs overrides) -> ModelPtr {
         const AircraftHandle ac = aircraft ? *aircraft
                                            : py::module_::import("aerolpv").attr("default_aircraft")().cast<AircraftHandle>();
-        const ModelFactoryOptions o = factory_options(py::dict(kw));
+        const ModelFactoryOptions o = model_options_from(options, overrides, {});
         const AeroOptions opt = to_aero(aero);
         std::unique_ptr<DynamicModel> model;
         {
@@ -645,16 +582,13 @@ void bind_qlpv(py::module_& m) {
         }
         return ModelPtr(std::move(model));
       },
-      py::arg("name"), py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
+      py::arg("name"), py::arg("aircraft") = py::none(), py::arg("aero") = "reduced", py::arg("options") = py::none(),
       "Any simulatable model by name (qlpv/model_factory.h): 'nonlinear', 'qlpv-form',\n"
-      "'jacobian', 'jacobian-grid', 'state', 'function'. Keyword options: trim_alpha_deg,\n"
-      "trim_speed_m_s, trim_altitude_m (Function Substitution trim point, qlpv-form\n"
-      "expansion point; default the paper's), gamma, decomposition_method, lambda_,\n"
-      "trim_failure_policy, trim_failure_criterion, grid_failure_criterion (jacobian-grid),\n"
-      "jacobian_grid=dict(alpha_deg=...,\n"
-      "speed_m_s=..., altitude_m=...), function_grid=dict(alpha_deg, speed_m_s,\n"
-      "altitude_m, insert_trim_point, scales, degenerate_tol, normalize). Unknown names or keys raise\n"
-      "InputError listing the allowed ones.");
+      "'jacobian', 'jacobian-grid', 'state', 'function'. options: a ModelFactoryOptions (or a\n"
+      "dict of its fields; default ModelFactoryOptions(), the paper's trim point); keyword\n"
+      "arguments set single fields on top: make_model('function', ac, gamma=0.2,\n"
+      "function_grid=dict(speed_m_s=[190, 210])). An unknown field raises TypeError listing\n"
+      "the fields; a bad value InputError naming it.");
 }
 
 }  // namespace aerolpv::python

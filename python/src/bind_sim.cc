@@ -17,7 +17,11 @@
 #include "aerolpv/model/nonlinear_model.h"
 #include "aerolpv/sim/signals.h"
 #include "aerolpv/sim/simulator.h"
+#include "aerolpv/model/display_units.h"
+#include "aerolpv/pipeline/trimmed_simulation.h"
 #include "aerolpv/trim/trim.h"
+#include "bind_grid.h"
+#include "bind_options.h"
 #include "bind_sim.h"
 
 namespace aerolpv::python {
@@ -59,28 +63,28 @@ InputSignals to_signals(py::handle inputs, const std::string& base_dir, std::str
                                                    : std::filesystem::path(base_dir));
 }
 
-SimulationOptions make_options(const std::string& integrator, double duration_s, double rate_hz,
-                               double rtol, double atol, double max_step_s, double min_step_s,
-                               double fixed_step_s) {
-  SimulationOptions o;
-  o.integrator = parse_integrator_kind(integrator);
-  o.duration_s = duration_s;
-  o.output_rate_hz = rate_hz;
-  o.rtol = rtol;
-  o.atol = atol;
-  o.max_step_s = max_step_s;
-  o.min_step_s = min_step_s;
-  o.fixed_step_s = fixed_step_s;
+/// The simulation options from Python: `options` a SimulationOptions, a dict
+/// or None, with keyword overrides (`rate_hz` is the old name of
+/// `output_rate_hz`); validated.
+SimulationOptions simulation_options_from(py::handle options, const py::kwargs& overrides) {
+  py::dict kw;
+  for (const auto& [key, value] : overrides) {
+    const std::string k = py::str(key);
+    kw[py::str(k == "rate_hz" ? "output_rate_hz" : k)] = value;
+  }
+  SimulationOptions o = options_from(options, kw, SimulationOptions{}, "options");
   o.Validate();
   return o;
 }
 
-Eigen::VectorXd column(const PySimulationResult& r, int i, double scale) {
-  return r.x.col(i) * scale;
+/// A state column in its display unit (model/display_units.h).
+Eigen::VectorXd column(const PySimulationResult& r, int i) {
+  return r.x.col(i) * kStateDisplay[static_cast<size_t>(i)].from_si;
 }
 
-Eigen::VectorXd input_column(const PySimulationResult& r, int i, double scale) {
-  return r.u.col(i) * scale;
+/// An input column in its display unit.
+Eigen::VectorXd input_column(const PySimulationResult& r, int i) {
+  return r.u.col(i) * kInputDisplay[static_cast<size_t>(i)].from_si;
 }
 
 /// (t, states) of a SimulationResult or a (t, x) pair of arrays.
@@ -129,6 +133,12 @@ PySimulationResult make_result(SimulationResult r, std::optional<TrimResult> tri
 }
 
 void bind_sim(py::module_& m) {
+  bind_options<SimulationOptions>(
+      m, "SimulationOptions",
+      "Settings of simulate() and simulate_model() (sim/simulator.h): the integrator\n"
+      "('dopri5' adaptive, 'rk4' fixed step), the simulated time, the output rate and the\n"
+      "integrator's tolerances and steps. The same fields as the CLI's simulation flags and\n"
+      "the JSON form. Example: SimulationOptions(duration_s=20, integrator='rk4')");
   // ------------------------------------------------------------ signals
   py::class_<InputSignals>(
       m, "InputSignals",
@@ -242,28 +252,34 @@ void bind_sim(py::module_& m) {
       .def("__repr__", &SimulationSummary::FullReport);
 
   // ------------------------------------------------------------ result
-  py::class_<PySimulationResult>(
+  py::class_<PySimulationResult> result_class(
       m, "SimulationResult",
       "Samples of a simulation as numpy arrays: t (N,) s; x (N, 5) SI states [alpha rad,\n"
       "q rad/s, V m/s, theta rad, h m]; u (N, 3) absolute inputs [elevator rad, stabilizer\n"
       "rad, thrust N per engine] (read-only views). Named accessors in user units\n"
       "(alpha_deg, q_deg_s, speed_m_s, theta_deg, altitude_m, elevator_deg, stabilizer_deg,\n"
-      "thrust_n), the summary, and the trim the run started from.")
+      "thrust_n), the summary, and the trim the run started from.");
+  // One accessor per state and input, named and scaled by model/display_units.h.
+  for (int i = 0; i < kNumStates; ++i) {
+    const DisplayQuantity& d = kStateDisplay[static_cast<size_t>(i)];
+    result_class.def_property_readonly(std::string(d.name).c_str(),
+                                       [i](const PySimulationResult& r) { return column(r, i); },
+                                       fmt::format("{}, {}, shape (N,).", kStateNames[static_cast<size_t>(i)], d.unit).c_str());
+  }
+  for (int i = 0; i < kNumInputs; ++i) {
+    const DisplayQuantity& d = kInputDisplay[static_cast<size_t>(i)];
+    result_class.def_property_readonly(std::string(d.name).c_str(),
+                                       [i](const PySimulationResult& r) { return input_column(r, i); },
+                                       fmt::format("{}, {} (thrust per engine), shape (N,).",
+                                                   kInputNames[static_cast<size_t>(i)], d.unit).c_str());
+  }
+  result_class
       .def_property_readonly("t", [](const PySimulationResult& r) -> const Eigen::VectorXd& { return r.t; },
                              "Sample times, s, shape (N,).")
       .def_property_readonly("x", [](const PySimulationResult& r) -> const SampleMatrix5& { return r.x; },
                              "States, shape (N, 5), SI.")
       .def_property_readonly("u", [](const PySimulationResult& r) -> const SampleMatrix3& { return r.u; },
                              "Absolute inputs, shape (N, 3), SI.")
-      .def_property_readonly("alpha_deg", [](const PySimulationResult& r) { return column(r, StateIndex::kAlpha, kRadToDeg); })
-      .def_property_readonly("q_deg_s", [](const PySimulationResult& r) { return column(r, StateIndex::kPitchRate, kRadToDeg); })
-      .def_property_readonly("speed_m_s", [](const PySimulationResult& r) { return column(r, StateIndex::kSpeed, 1.0); })
-      .def_property_readonly("theta_deg", [](const PySimulationResult& r) { return column(r, StateIndex::kPitch, kRadToDeg); })
-      .def_property_readonly("altitude_m", [](const PySimulationResult& r) { return column(r, StateIndex::kAltitude, 1.0); })
-      .def_property_readonly("elevator_deg", [](const PySimulationResult& r) { return input_column(r, InputIndex::kElevator, kRadToDeg); })
-      .def_property_readonly("stabilizer_deg", [](const PySimulationResult& r) { return input_column(r, InputIndex::kStabilizer, kRadToDeg); })
-      .def_property_readonly("thrust_n", [](const PySimulationResult& r) { return input_column(r, InputIndex::kThrust, 1.0); },
-                             "Thrust per engine, N.")
       .def_property_readonly("summary", [](const PySimulationResult& r) { return r.raw.summary; })
       .def_property_readonly("completed", [](const PySimulationResult& r) { return r.raw.summary.completed(); })
       .def_readonly("trim", &PySimulationResult::trim, "The TrimResult the run started from (or None).")
@@ -304,12 +320,16 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const std::string& model_name, double alpha_deg, double speed_m_s, double altitude_m,
-         py::handle inputs, double duration_s, double rate_hz, std::optional<AircraftHandle> aircraft,
-         py::handle aero, const std::string& integrator, double rtol, double atol, double max_step_s,
-         double min_step_s, double fixed_step_s, const std::string& base_dir,
-         bool allow_unacceptable_trim, py::dict model_options) {
-        const SimulationOptions o = make_options(integrator, duration_s, rate_hz, rtol, atol,
-                                                 max_step_s, min_step_s, fixed_step_s);
+         py::handle inputs, py::handle options, std::optional<AircraftHandle> aircraft, py::handle aero,
+         py::handle model_options, const std::string& base_dir, bool allow_unacceptable_trim,
+         py::kwargs overrides) {
+        TrimmedSimulationOptions o;
+        o.model = model_name;
+        o.start = {finite("alpha_deg", alpha_deg) * kDegToRad, speed_m_s, altitude_m};
+        o.unacceptable_start = allow_unacceptable_trim ? UnacceptableStart::kAccept : UnacceptableStart::kReject;
+        o.sim = simulation_options_from(options, overrides);
+        // The trim point of `function` / `qlpv-form` defaults to where the run starts.
+        o.factory = model_options_from(model_options, py::dict(), factory_options_at({}, o.start));
         // Default: the package's cached built-in B747 (aerolpv.default_aircraft()).
         const AircraftHandle ac =
             aircraft ? *aircraft
@@ -317,51 +337,42 @@ void bind_sim(py::module_& m) {
         const AeroOptions opt = to_aero(aero);
         std::string description;
         const InputSignals signals = to_signals(inputs, base_dir, &description);
-        const TrimResult trim = trim_level_flight(ac.get(), opt, finite("alpha_deg", alpha_deg) * kDegToRad,
-                                                  speed_m_s, altitude_m);
-        if (!trim.converged || (!trim.acceptable && !allow_unacceptable_trim)) {
-          std::string why = trim.message;
-          for (const auto& v : trim.violations) why += "; " + v.describe();
-          throw InputError(fmt::format(
-              "cannot start: the trim at alpha {} deg, {} m/s, {} m is not {}: {}{}", alpha_deg,
-              speed_m_s, altitude_m, trim.converged ? "acceptable" : "converged", why,
-              trim.converged ? " (pass allow_unacceptable_trim=True to start from it anyway)" : ""));
-        }
-        const ModelPtr model = make_named_model(model_name, ac, opt, trim, model_options);
-        SimulationResult r;
-        {
+        TrimmedSimulation run;
+        try {
           py::gil_scoped_release release;
-          r = simulate(*model, trim.state.to_vector(), trim.controls.to_vector(), signals, o);
+          run = run_trimmed_simulation(ac.ptr, opt, o, signals);
+        } catch (const InputError& e) {
+          const std::string what = e.what();
+          if (what.find("is not acceptable") == std::string::npos) throw;
+          throw InputError(what + " (pass allow_unacceptable_trim=True to start from it anyway)");
         }
-        return make_result(std::move(r), trim, ac.ptr, opt, model->name(), description);
+        return make_result(std::move(run.result), run.trim, ac.ptr, opt, run.model_name, description);
       },
       py::arg("model_name") = "nonlinear", py::arg("alpha_deg") = PaperPoint::kAlphaDeg,
-      py::arg("speed_m_s") = PaperPoint::kSpeed_m_s, py::arg("altitude_m") = PaperPoint::kAltitude_m, py::arg("inputs") = py::none(), py::arg("duration_s") = 60.0,
-      py::arg("rate_hz") = 10.0, py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
-      py::arg("integrator") = "dopri5", py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10,
-      py::arg("max_step_s") = 1.0, py::arg("min_step_s") = 1e-10, py::arg("fixed_step_s") = 0.01,
-      py::arg("base_dir") = "", py::arg("allow_unacceptable_trim") = false,
-      py::arg("model_options") = py::dict(),
+      py::arg("speed_m_s") = PaperPoint::kSpeed_m_s, py::arg("altitude_m") = PaperPoint::kAltitude_m,
+      py::arg("inputs") = py::none(), py::arg("options") = py::none(), py::arg("aircraft") = py::none(),
+      py::arg("aero") = "reduced", py::arg("model_options") = py::none(), py::arg("base_dir") = "",
+      py::arg("allow_unacceptable_trim") = false,
       "Trims in paper mode at (alpha_deg, speed_m_s, altitude_m), builds the model\n"
       "`model_name` (see model_names(): 'nonlinear' and the quasi-LPV models) at that trim,\n"
       "applies the input increments `inputs` (spec strings as the CLI's --input, e.g.\n"
-      "['elevator=step:2:-0.5'], or an InputSignals) and integrates duration_s seconds,\n"
-      "sampling at rate_hz. Integrator 'dopri5' (rtol, atol state-scaled, max_step_s,\n"
-      "min_step_s) or 'rk4' (fixed_step_s). aircraft: default default_aircraft(). model_options:\n"
-      "model-specific settings passed to make_model (e.g. the Function Substitution trim\n"
-      "point). Returns a SimulationResult; a run that stops early is reported in its\n"
-      "summary, never raised. Raises InputError for bad arguments or a trim that is not\n"
-      "acceptable (unless allow_unacceptable_trim=True).");
+      "['elevator=step:2:-0.5'], or an InputSignals) and integrates (pipeline/trimmed_simulation.h,\n"
+      "the CLI's path). options: a SimulationOptions (or a dict of its fields); keyword\n"
+      "arguments set single fields on top: simulate(duration_s=20, integrator='rk4',\n"
+      "fixed_step_s=0.01) (rate_hz: the old name of output_rate_hz). model_options: a\n"
+      "ModelFactoryOptions or a dict of its fields, its trim point defaulting to the start.\n"
+      "aircraft: default default_aircraft(). Returns a SimulationResult; a run that stops\n"
+      "early is reported in its summary, never raised. Raises InputError for bad arguments\n"
+      "or a trim that is not acceptable (unless allow_unacceptable_trim=True), TypeError for\n"
+      "an unknown option.");
 
   m.def(
       "simulate_model",
-      [](const ModelPtr& model, py::handle x0, py::handle u_trim, py::handle inputs,
-         double duration_s, double rate_hz, const std::string& integrator, double rtol, double atol,
-         double max_step_s, double min_step_s, double fixed_step_s, const std::string& base_dir,
-         std::optional<AircraftHandle> aircraft, py::handle aero) {
+      [](const ModelPtr& model, py::handle x0, py::handle u_trim, py::handle inputs, py::handle options,
+         const std::string& base_dir, std::optional<AircraftHandle> aircraft, py::handle aero,
+         py::kwargs overrides) {
         if (!model) throw InputError("model is None");
-        const SimulationOptions o = make_options(integrator, duration_s, rate_hz, rtol, atol,
-                                                 max_step_s, min_step_s, fixed_step_s);
+        const SimulationOptions o = simulation_options_from(options, overrides);
         const StateVectord x = to_state(x0, "x0");
         const InputVectord u = to_input(u_trim, "u_trim");
         std::string description;
@@ -375,13 +386,11 @@ void bind_sim(py::module_& m) {
                            model->name(), description);
       },
       py::arg("model"), py::arg("x0"), py::arg("u_trim"), py::arg("inputs") = py::none(),
-      py::arg("duration_s") = 60.0, py::arg("rate_hz") = 10.0, py::arg("integrator") = "dopri5",
-      py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10, py::arg("max_step_s") = 1.0,
-      py::arg("min_step_s") = 1e-10, py::arg("fixed_step_s") = 0.01, py::arg("base_dir") = "",
-      py::arg("aircraft") = py::none(), py::arg("aero") = "reduced",
+      py::arg("options") = py::none(), py::arg("base_dir") = "", py::arg("aircraft") = py::none(),
+      py::arg("aero") = "reduced",
       "Simulates a DynamicModel from any state x0 (5,) with inputs u_trim (3,) + the\n"
-      "increments `inputs` (SI vectors; options as simulate()). Pass `aircraft` (and aero)\n"
-      "to be able to write the CSV with to_csv().");
+      "increments `inputs` (SI vectors; options and keyword overrides as simulate()). Pass\n"
+      "`aircraft` (and aero) to be able to write the CSV with to_csv().");
 
   // ------------------------------------------------------------ error index
   py::class_<ErrorIndex>(m, "ErrorIndex",

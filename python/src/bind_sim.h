@@ -39,14 +39,7 @@ PySimulationResult make_result(SimulationResult r, std::optional<TrimResult> tri
 /// A model handle bound to Python (`aerolpv.DynamicModel`).
 using ModelPtr = std::shared_ptr<DynamicModel>;
 
-/// Builds the simulatable model `name` (`nonlinear`, and the quasi-LPV models
-/// of qlpv/model_factory.h when present) for a run that starts from `trim`.
-/// `kwargs` holds model-specific options. @throws InputError for an unknown
-/// name (listing the known ones) or invalid options.
-ModelPtr make_named_model(const std::string& name, const AircraftHandle& aircraft,
-                          const AeroOptions& aero, const TrimResult& trim, const py::dict& kwargs);
-
-/// The model names make_named_model accepts.
+/// The model names make_model and simulate accept.
 std::vector<std::string> model_names();
 
 }  // namespace aerolpv::python

@@ -14,6 +14,7 @@
 #include "aerolpv/trim/trim_functions.h"
 #include "aerolpv/trim/trim_map.h"
 #include "aerolpv/trim/trim_request.h"
+#include "bind_options.h"
 #include "bind_aircraft.h"
 
 namespace aerolpv::python {
@@ -137,39 +138,41 @@ void bind_trim_result(py::module_& m) {
 }  // namespace
 
 void bind_trim(py::module_& m) {
-  py::class_<TrimOptions>(m, "TrimOptions",
-                          "Options of the trim solver (Newton on the exact AD Jacobian with line "
-                          "search and restarts). Defaults work for the B747 envelope.")
-      .def(py::init([](int max_iterations, double tolerance, int max_restarts,
-                       py::object initial_guess, std::optional<double> initial_alpha_deg) {
-             TrimOptions o;
-             o.max_iterations = max_iterations;
-             o.tolerance = tolerance;
-             o.max_restarts = max_restarts;
-             if (!initial_guess.is_none()) {
-               o.initial_guess = Input::from_vector(to_input(initial_guess, "initial_guess"));
-             }
-             if (initial_alpha_deg) {
-               o.initial_alpha_rad = finite("initial_alpha_deg", *initial_alpha_deg) * kDegToRad;
-             }
-             o.Validate();
-             return o;
-           }),
-           py::arg("max_iterations") = 60, py::arg("tolerance") = 1e-11, py::arg("max_restarts") = 6,
-           py::arg("initial_guess") = py::none(), py::arg("initial_alpha_deg") = py::none(),
-           "max_iterations: Newton iterations per start (>= 1); tolerance: on the scaled residual\n"
-           "norm, g (> 0); max_restarts: extra initial guesses (>= 0); initial_guess: warm start\n"
-           "of the controls, shape (3,) [elevator rad, stabilizer rad, thrust N]; \n"
-           "initial_alpha_deg: warm start of alpha in the alpha-free modes, deg.\n"
-           "Raises InputError naming the bad field.")
-      .def_readwrite("max_iterations", &TrimOptions::max_iterations)
-      .def_readwrite("tolerance", &TrimOptions::tolerance)
-      .def_readwrite("max_restarts", &TrimOptions::max_restarts)
-      .def("validate", &TrimOptions::Validate, "Raises InputError naming the bad field.")
-      .def("__repr__", [](const TrimOptions& o) {
-        return fmt::format("TrimOptions(max_iterations={}, tolerance={}, max_restarts={})",
-                           o.max_iterations, o.tolerance, o.max_restarts);
-      });
+  bind_options<TrimOptions>(m, "TrimOptions",
+                            "Options of the trim solver (Newton on the exact AD Jacobian with line "
+                            "search and restarts). Defaults work for the B747 envelope. Besides the fields,\n"
+                            "two per-call warm starts: initial_guess (3,) [elevator rad, stabilizer rad,\n"
+                            "thrust N] and initial_alpha_deg (the alpha-free modes).",
+                            {"initial_guess", "initial_alpha_deg"})
+      .def_property(
+          "initial_guess",
+          [](const TrimOptions& o) -> py::object {
+            if (!o.initial_guess) return py::none();
+            return py::cast(Eigen::VectorXd(o.initial_guess->to_vector()));
+          },
+          [](TrimOptions& o, py::handle v) {
+            if (v.is_none()) {
+              o.initial_guess.reset();
+            } else {
+              o.initial_guess = Input::from_vector(to_input(v, "initial_guess"));
+            }
+          },
+          "Warm start of the controls, (3,) SI, or None.")
+      .def_property(
+          "initial_alpha_deg",
+          [](const TrimOptions& o) -> std::optional<double> {
+            if (!o.initial_alpha_rad) return std::nullopt;
+            return *o.initial_alpha_rad * kRadToDeg;
+          },
+          [](TrimOptions& o, std::optional<double> v) {
+            if (v) {
+              o.initial_alpha_rad = finite("initial_alpha_deg", *v) * kDegToRad;
+            } else {
+              o.initial_alpha_rad.reset();
+            }
+          },
+          "Warm start of alpha in the alpha-free modes, deg, or None.")
+      .def("validate", &TrimOptions::Validate, "Raises InputError naming the bad field.");
 
   bind_trim_result(m);
 

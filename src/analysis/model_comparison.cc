@@ -16,19 +16,11 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
+#include "aerolpv/model/display_units.h"
 
 namespace aerolpv {
 
 namespace {
-
-nlohmann::json state_json(const StateVectord& x) {
-  using units::kRadToDeg;
-  return {{"alpha_deg", json_number_or_null(x(StateIndex::kAlpha) * kRadToDeg)},
-          {"q_deg_s", json_number_or_null(x(StateIndex::kPitchRate) * kRadToDeg)},
-          {"speed_m_s", json_number_or_null(x(StateIndex::kSpeed))},
-          {"theta_deg", json_number_or_null(x(StateIndex::kPitch) * kRadToDeg)},
-          {"altitude_m", json_number_or_null(x(StateIndex::kAltitude))}};
-}
 
 ModelRun simulate_into(ModelRun run, const DynamicModel& model, const StateVectord& x0, const InputVectord& u0,
                        const InputSignals& signals, const SimulationOptions& sim,
@@ -79,7 +71,7 @@ nlohmann::json ModelRun::to_json() const {
                                                              : nlohmann::json(s.first_clamped_table);
     j["trim_failures"] = s.trim_failures;
     j["first_trim_failure_time_s"] = json_number_or_null(s.first_trim_failure_time_s);
-    j["final_state"] = result.states.empty() ? nlohmann::json(nullptr) : state_json(result.states.back());
+    j["final_state"] = result.states.empty() ? nlohmann::json(nullptr) : state_display_json(result.states.back());
   } else {
     for (const char* k : {"final_time_s", "samples", "rhs_evaluations", "trim_failures",
                           "first_trim_failure_time_s", "final_state"}) {
@@ -268,12 +260,8 @@ ComparisonResult compare_models(std::shared_ptr<const Aircraft> aircraft, const 
   ComparisonResult out;
   out.sim = options.sim;
   out.input_specs = options.input_specs;
-  out.trim = trim_level_flight(*aircraft, aero, options.alpha_rad, options.speed_m_s, options.altitude_m);
-  if (!out.trim.converged) {
-    throw InputError(fmt::format("cannot start: the trim at alpha {} deg, {} m/s, {} m {}",
-                                 options.alpha_rad * units::kRadToDeg, options.speed_m_s, options.altitude_m,
-                                 out.trim.message));
-  }
+  // A converged start outside the limits is used, and reported in the result.
+  out.trim = trim_start(*aircraft, aero, options.start, UnacceptableStart::kAccept);
   const StateVectord x0 = out.trim.state.to_vector();
   const InputVectord u0 = out.trim.controls.to_vector();
   const int n = static_cast<int>(options.models.size());

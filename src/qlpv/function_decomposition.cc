@@ -35,23 +35,8 @@ std::string_view to_string(DecompositionMethod method) { return enum_name(method
 DecompositionMethod parse_decomposition_method(std::string_view text) { return parse_enum<DecompositionMethod>(text); }
 
 void FunctionDecompositionOptions::Validate() const {
+  validate_options(*this, "FunctionDecompositionOptions");
   SchedulingGrid{alpha_rad, speed_m_s, altitude_m}.Validate("FunctionDecompositionOptions");
-  if (!std::isfinite(gamma) || gamma < 0.0) {
-    throw InputError(fmt::format("FunctionDecompositionOptions.gamma = {} must be a finite number >= 0", gamma));
-  }
-  if (!std::isfinite(lambda) || lambda < 0.0) {
-    throw InputError(fmt::format("FunctionDecompositionOptions.lambda = {} must be a finite number >= 0", lambda));
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(scales(i)) || !(scales(i) > 0.0)) {
-      throw InputError(fmt::format("FunctionDecompositionOptions.scales[{}] ({}) = {} must be positive and finite", i,
-                                   kSchedulingNames[i], scales(i)));
-    }
-  }
-  if (!std::isfinite(degenerate_tol) || degenerate_tol < 0.0) {
-    throw InputError(
-        fmt::format("FunctionDecompositionOptions.degenerate_tol = {} must be a finite number >= 0", degenerate_tol));
-  }
 }
 
 DecompositionCoefficients FunctionDecomposition::interpolate(const Eigen::Vector3d& z, bool* clamped) const {

@@ -12,6 +12,7 @@ namespace aerolpv {
 
 void LpvGridOptions::Validate() const {
   SchedulingGrid{alpha_rad, speed_m_s, altitude_m}.Validate("LpvGridOptions");
+  validate_options(*this, "LpvGridOptions");
   if (insert_point && !insert_point->allFinite()) {
     throw InputError(fmt::format("LpvGridOptions.insert_point = ({}, {}, {}) is not finite", (*insert_point)(0),
                                  (*insert_point)(1), (*insert_point)(2)));

@@ -14,14 +14,25 @@
 namespace aerolpv {
 
 void ModelFactoryOptions::Validate() const {
-  require_finite("ModelFactoryOptions.trim_alpha_rad", trim_alpha_rad);
-  require_finite("ModelFactoryOptions.trim_speed_m_s", trim_speed_m_s);
-  require_finite("ModelFactoryOptions.trim_altitude_m", trim_altitude_m);
-  if (!std::isfinite(gamma) || gamma < 0.0) {
-    throw InputError(fmt::format("ModelFactoryOptions.gamma = {} must be a finite number >= 0", gamma));
+  validate_options(*this, "ModelFactoryOptions");
+  jacobian_grid.Validate();
+  function_grid.Validate();
+  // function_grid's own gamma, method and lambda are not used (make_model
+  // takes the fields above): a value there that differs is an error, not a
+  // silent override.
+  const FunctionDecompositionOptions defaults;
+  if (function_grid.gamma != defaults.gamma && function_grid.gamma != gamma) {
+    throw InputError(fmt::format("ModelFactoryOptions.function_grid.gamma = {} is not used: set "
+                                 "ModelFactoryOptions.gamma (now {})", function_grid.gamma, gamma));
   }
-  if (!std::isfinite(lambda) || lambda < 0.0) {
-    throw InputError(fmt::format("ModelFactoryOptions.lambda = {} must be a finite number >= 0", lambda));
+  if (function_grid.method != defaults.method && function_grid.method != decomposition_method) {
+    throw InputError(fmt::format("ModelFactoryOptions.function_grid.method = {} is not used: set "
+                                 "ModelFactoryOptions.decomposition_method (now {})",
+                                 enum_name(function_grid.method), enum_name(decomposition_method)));
+  }
+  if (function_grid.lambda != defaults.lambda && function_grid.lambda != lambda) {
+    throw InputError(fmt::format("ModelFactoryOptions.function_grid.lambda = {} is not used: set "
+                                 "ModelFactoryOptions.lambda (now {})", function_grid.lambda, lambda));
   }
 }
 

@@ -20,35 +20,21 @@ IntegratorKind parse_integrator_kind(std::string_view name) { return parse_enum<
 std::string_view to_string(SimulationStatus status) { return enum_name(status); }
 
 void SimulationOptions::Validate() const {
-  if (integrator != IntegratorKind::kDopri5 && integrator != IntegratorKind::kRk4) {
-    throw InputError(fmt::format("SimulationOptions::integrator = {} is not a known integrator "
-                                 "(allowed: dopri5, rk4)",
-                                 static_cast<int>(integrator)));
-  }
-  require_positive("SimulationOptions::duration_s", duration_s, "s");
-  require_in_range("SimulationOptions::duration_s", duration_s, 0.0, 1e6, "s");
-  require_positive("SimulationOptions::output_rate_hz", output_rate_hz, "Hz");
-  require_in_range("SimulationOptions::output_rate_hz", output_rate_hz, 0.0, 1e4, "Hz");
+  validate_options(*this, "SimulationOptions");
   if (duration_s * output_rate_hz > 1e7) {
     throw InputError(fmt::format(
-        "SimulationOptions::output_rate_hz = {} Hz with duration_s = {} s gives {} samples, "
+        "SimulationOptions.output_rate_hz = {} Hz with duration_s = {} s gives {} samples, "
         "more than the allowed 1e7",
         output_rate_hz, duration_s, duration_s * output_rate_hz));
   }
-  require_in_range("SimulationOptions::rtol", rtol, 1e-14, 1.0);
-  require_positive("SimulationOptions::atol", atol);
-  require_in_range("SimulationOptions::atol", atol, 0.0, 1.0);
-  require_positive("SimulationOptions::max_step_s", max_step_s, "s");
-  require_positive("SimulationOptions::min_step_s", min_step_s, "s");
   if (!(min_step_s < max_step_s)) {
     throw InputError(fmt::format(
-        "SimulationOptions::min_step_s = {} s must be smaller than max_step_s = {} s", min_step_s,
+        "SimulationOptions.min_step_s = {} s must be smaller than max_step_s = {} s", min_step_s,
         max_step_s));
   }
-  require_positive("SimulationOptions::fixed_step_s", fixed_step_s, "s");
   if (duration_s / fixed_step_s > 1e9) {
     throw InputError(fmt::format(
-        "SimulationOptions::fixed_step_s = {} s with duration_s = {} s gives more than the "
+        "SimulationOptions.fixed_step_s = {} s with duration_s = {} s gives more than the "
         "allowed 1e9 RK4 steps",
         fixed_step_s, duration_s));
   }

@@ -1,5 +1,7 @@
 #include "aerolpv/trim/trim.h"
 
+#include "aerolpv/model/display_units.h"
+
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -115,15 +117,7 @@ double pull_up_load_factor(double pitch_rate_rad_s, double speed_m_s, double gam
 }
 
 void TrimOptions::Validate() const {
-  if (max_iterations < 1) {
-    throw InputError(fmt::format("TrimOptions.max_iterations = {} must be >= 1", max_iterations));
-  }
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    throw InputError(fmt::format("TrimOptions.tolerance = {} must be a positive finite number", tolerance));
-  }
-  if (max_restarts < 0) {
-    throw InputError(fmt::format("TrimOptions.max_restarts = {} must be >= 0", max_restarts));
-  }
+  validate_options(*this, "TrimOptions");
   if (initial_guess) {
     require_finite("TrimOptions.initial_guess.elevator_rad", initial_guess->elevator_rad);
     require_finite("TrimOptions.initial_guess.stabilizer_rad", initial_guess->stabilizer_rad);
@@ -305,17 +299,11 @@ nlohmann::json TrimResult::to_json() const {
   j["converged"] = converged;
   j["acceptable"] = acceptable;
   j["message"] = message;
-  j["alpha_deg"] = num(state.alpha_rad * kRadToDeg);
-  j["theta_deg"] = num(state.theta_rad * kRadToDeg);
+  j.update(state_display_json(state.to_vector()));  // alpha_deg, q_deg_s, speed_m_s, theta_deg, altitude_m
+  j.update(input_display_json(controls.to_vector()));  // elevator_deg, stabilizer_deg, thrust_n
   j["gamma_deg"] = num(gamma_rad * kRadToDeg);
-  j["q_deg_s"] = num(state.q_rad_s * kRadToDeg);
   j["load_factor"] = num(load_factor);
-  j["speed_m_s"] = num(state.speed_m_s);
-  j["altitude_m"] = num(state.altitude_m);
   j["climb_rate_m_s"] = num(climb_rate_m_s);
-  j["elevator_deg"] = num(controls.elevator_rad * kRadToDeg);
-  j["stabilizer_deg"] = num(controls.stabilizer_rad * kRadToDeg);
-  j["thrust_n"] = num(controls.thrust_n);
   j["thrust_idle_n"] = num(thrust_idle_n);
   j["thrust_max_n"] = num(thrust_max_n);
   j["residual_norm"] = num(residual_norm);

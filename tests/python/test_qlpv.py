@@ -73,7 +73,8 @@ def test_make_model_options_and_errors(aircraft):
                            function_grid=dict(alpha_deg=[0.0, 2.0, 4.0], speed_m_s=[190.0, 210.0],
                                               altitude_m=[6000.0, 8000.0]))
     assert m.decomposition.gamma == 0.2 and m.decomposition.shape == (4, 3, 3)  # trim point inserted
-    with pytest.raises(aerolpv.InputError, match="model option 'gama' is unknown"):
+    # An unknown keyword is a TypeError listing the ModelFactoryOptions fields.
+    with pytest.raises(TypeError, match="unknown option 'gama' .*known: trim_alpha_deg"):
         aerolpv.make_model("function", aircraft, gama=0.2)
     with pytest.raises(ValueError, match="allowed models are"):
         aerolpv.make_model("lpv", aircraft)

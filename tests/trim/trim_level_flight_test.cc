@@ -76,7 +76,7 @@ TEST(TrimLevelFlight, InvalidArgumentsThrowWithTheValueAndRange) {
   EXPECT_NE(message(0.04, 400.0, 7000.0).find("outside the data range Mach [0, 0.97]"), std::string::npos);
   TrimOptions bad;
   bad.max_iterations = 0;
-  EXPECT_NE(message(0.04, 200.0, 7000.0, bad).find("TrimOptions.max_iterations = 0 must be >= 1"), std::string::npos);
+  EXPECT_NE(message(0.04, 200.0, 7000.0, bad).find("TrimOptions.max_iterations = 0 is outside [1, 10000]"), std::string::npos);
   bad = {};
   bad.initial_guess = Input{NAN, 0.0, 0.0};
   EXPECT_NE(message(0.04, 200.0, 7000.0, bad).find("initial_guess.elevator_rad"), std::string::npos);

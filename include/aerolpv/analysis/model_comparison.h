@@ -26,6 +26,7 @@
 #include "aerolpv/analysis/error_index.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/dynamic_model.h"
+#include "aerolpv/pipeline/trimmed_simulation.h"
 #include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/signals.h"
 #include "aerolpv/sim/simulator.h"
@@ -90,9 +91,7 @@ RunComparison compare_runs(const ModelRun& reference, const ModelRun& other, con
 struct ComparisonOptions {
   /// Models in make_model() names; the first is the reference (normally `nonlinear`).
   std::vector<std::string> models = {"nonlinear", "jacobian", "state", "function"};
-  double alpha_rad = PaperPoint::kAlphaRad;  ///< start trim (paper mode)
-  double speed_m_s = PaperPoint::kSpeed_m_s;
-  double altitude_m = PaperPoint::kAltitude_m;
+  FlightPoint start;                    ///< start trim (paper mode), the same for every model
   InputSignals signals;                 ///< input increments on the trim controls
   std::vector<std::string> input_specs; ///< their specs, for the report
   SimulationOptions sim;                ///< the same grid for every model
@@ -127,8 +126,10 @@ struct ComparisonResult {
   nlohmann::json to_json(bool with_timing = false) const;
 };
 
-/// Trims at (alpha, V, h) in paper mode, simulates every model from that
-/// trim on the same grid (in parallel) and compares each with the first.
+/// Trims at the start point in paper mode (pipeline/trimmed_simulation.h,
+/// trim_start), simulates every model from that trim on the same grid (in
+/// parallel; each run_model: make_model then simulate) and compares each
+/// with the first.
 /// @throws InputError for invalid options or a start trim that does not
 ///   converge (an unacceptable but converged trim is used, and reported).
 ComparisonResult compare_models(std::shared_ptr<const Aircraft> aircraft, const AeroOptions& aero,

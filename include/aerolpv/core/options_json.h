@@ -35,7 +35,11 @@ class OptionsJsonWriter {
     } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
       (*out_)[key] = f.value->string();
     } else if constexpr (std::is_floating_point_v<T>) {
-      (*out_)[key] = json_number(*f.value);
+      (*out_)[key] = json_number(*f.value * f.to_display);
+    } else if constexpr (kIsNumberList<T>) {
+      nlohmann::json arr = nlohmann::json::array();
+      for (double v : shown_list(f)) arr.push_back(json_number(v));
+      (*out_)[key] = std::move(arr);
     } else if constexpr (NamedEnum<T>) {
       (*out_)[key] = std::string(enum_name(*f.value));
     } else {
@@ -75,7 +79,16 @@ class OptionsJsonReader {
       if (!v.is_number()) fail(path, v, fmt::format("a number in {}", describe_range(f)));
       const double d = v.get<double>();
       if (!in_range(f, d)) fail(path, v, fmt::format("a number in {}", describe_range(f)));
-      *f.value = static_cast<T>(d);
+      *f.value = static_cast<T>(d * f.from_display);
+    } else if constexpr (kIsNumberList<T>) {
+      const std::string allowed = fmt::format("a list of numbers in {}", describe_range(f));
+      if (!v.is_array()) fail(path, v, allowed);
+      std::vector<double> shown;
+      for (const nlohmann::json& e : v) {
+        if (!e.is_number() || !in_range(f, e.get<double>())) fail(path, v, allowed);
+        shown.push_back(e.get<double>());
+      }
+      set_shown_list(f, shown, path);
     } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
       if (!v.is_string()) fail(path, v, "a file name (string)");
       *f.value = v.get<std::string>();

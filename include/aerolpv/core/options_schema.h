@@ -17,11 +17,21 @@
 /// \endcode
 ///
 /// Field types: `bool`, `int`, `double`, `std::string`, `std::filesystem::path`,
-/// enums with a name table (core/enum_names.h; text form the enum's name) and
-/// nested structs with their own `Serialize`. A field that has no textual
-/// form (a callable, a basis) is simply not listed. `validate_options` checks
-/// every range and throws an InputError naming the field
-/// (`synthesis.backoff = -1 is outside [0, 10]`).
+/// enums with a name table (core/enum_names.h; text form the enum's name),
+/// number lists (`std::vector<double>`, e.g. a grid axis, and
+/// `Eigen::Vector3d`; the range applies to each element) and nested structs
+/// with their own `Serialize`. A field that has no textual form (a callable,
+/// a basis) is simply not listed. `validate_options` checks every range and
+/// throws an InputError naming the field (`synthesis.backoff = -1 is outside
+/// [0, 10]`).
+///
+/// Units: members are SI. An angle that people read in degrees is declared
+/// `.shown_in_degrees()` under a `_deg` name (`field("trim_alpha_deg",
+/// &trim_alpha_rad)`): every front end (JSON, CLI, Python) then shows and
+/// reads degrees, the range is in degrees, and the member stays in radians.
+/// `.on_command_line("trim-alpha")` gives the flag a name other than the one
+/// derived from the field name (`--trim-alpha-deg`), for flags that predate
+/// the schema.
 #pragma once
 
 #include <cmath>
@@ -32,10 +42,14 @@
 #include <type_traits>
 #include <utility>
 
+#include <vector>
+
+#include <Eigen/Core>
 #include <fmt/format.h>
 
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/error.h"
+#include "aerolpv/core/units.h"
 
 namespace aerolpv {
 
@@ -50,8 +64,23 @@ struct Field {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  ///< the range is (min, max] instead of [min, max]
+  /// Shown value = member * to_display; member = shown value * from_display
+  /// (two constants, so that a value read in degrees is converted exactly as
+  /// `deg * kDegToRad` everywhere).
+  double to_display = 1.0;
+  double from_display = 1.0;
+  /// The command-line flag without `--` and prefix; empty: derived from `name`.
+  std::string_view flag;
 
   constexpr Field& in_unit(std::string_view u) { unit = u; return *this; }
+  /// The member is in rad (rad/s); front ends show and read deg (deg/s).
+  constexpr Field& shown_in_degrees() {
+    to_display = units::kRadToDeg;
+    from_display = units::kDegToRad;
+    if (unit.empty()) unit = "deg";
+    return *this;
+  }
+  constexpr Field& on_command_line(std::string_view f) { flag = f; return *this; }
   constexpr Field& described(std::string_view d) { doc = d; return *this; }
   constexpr Field& at_least(double m) { min = m; min_exclusive = false; return *this; }
   constexpr Field& above(double m) { min = m; min_exclusive = true; return *this; }
@@ -64,6 +93,33 @@ constexpr Field<T> field(std::string_view name, T* value) {
   f.name = name;
   f.value = value;
   return f;
+}
+
+/// Whether a field type is a list of numbers (`std::vector<double>`,
+/// `Eigen::Vector3d`).
+template <class T>
+inline constexpr bool kIsNumberList = std::is_same_v<T, std::vector<double>> || std::is_same_v<T, Eigen::Vector3d>;
+
+/// The elements of a number-list field, as shown (to_display applied).
+template <class T>
+std::vector<double> shown_list(const Field<T>& f) {
+  std::vector<double> out;
+  for (size_t i = 0; i < static_cast<size_t>(f.value->size()); ++i) out.push_back((*f.value)[i] * f.to_display);
+  return out;
+}
+
+/// Sets a number-list field from shown values (from_display applied).
+/// @throws InputError naming `path` when an Eigen::Vector3d gets other than 3.
+template <class T>
+void set_shown_list(const Field<T>& f, const std::vector<double>& shown, const std::string& path) {
+  if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
+    if (shown.size() != 3) {
+      throw InputError(fmt::format("{} must have 3 elements, not {}", path, shown.size()));
+    }
+  } else {
+    f.value->resize(shown.size());
+  }
+  for (size_t i = 0; i < shown.size(); ++i) (*f.value)[i] = shown[i] * f.from_display;
 }
 
 /// A visitor that does nothing: lets `SerializableOptions` be checked.
@@ -84,10 +140,11 @@ std::string describe_range(const Field<T>& f) {
                      f.unit.empty() ? "" : fmt::format(" {}", f.unit));
 }
 
-/// Whether the value of an arithmetic field lies in its range (NaN never does).
+/// Whether the value of an arithmetic field lies in its range. Values must be
+/// finite: NaN and +-inf never do (an open end of a range means "unbounded").
 template <class T>
 bool in_range(const Field<T>& f, double v) {
-  if (std::isnan(v)) return false;
+  if (!std::isfinite(v)) return false;
   return (f.min_exclusive ? v > f.min : v >= f.min) && v <= f.max;
 }
 
@@ -104,9 +161,21 @@ class OptionsValidator {
       OptionsValidator inner(path);
       f.value->Serialize(&inner);
     } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-      const double v = static_cast<double>(*f.value);
+      const double v = static_cast<double>(*f.value) * f.to_display;
       if (!in_range(f, v)) {
         throw InputError(fmt::format("{} = {:g} is outside {}", path, v, describe_range(f)));
+      }
+    } else if constexpr (NamedEnum<T>) {
+      if (enum_name(*f.value) == "?") {
+        throw InputError(fmt::format("{} = {} is not a known {} (allowed: {})", path, static_cast<int>(*f.value),
+                                     EnumNames<T>::kWhat, enum_choices<T>()));
+      }
+    } else if constexpr (kIsNumberList<T>) {
+      const std::vector<double> shown = shown_list(f);
+      for (size_t i = 0; i < shown.size(); ++i) {
+        if (!in_range(f, shown[i])) {
+          throw InputError(fmt::format("{}[{}] = {:g} is outside {}", path, i, shown[i], describe_range(f)));
+        }
       }
     }
   }

@@ -54,6 +54,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/options_schema.h"
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/state.h"
@@ -112,6 +113,24 @@ struct FunctionDecompositionOptions {
   bool normalize = true;
   /// A scaled component |eta_i / s_i| <= degenerate_tol counts as zero, >= 0.
   double degenerate_tol = 1e-12;
+
+  /// The fields, described once (core/options_schema.h); alpha is shown in degrees.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("alpha_deg", &alpha_rad).shown_in_degrees().described("grid axis alpha, strictly increasing"));
+    a->Visit(field("speed_m_s", &speed_m_s).in_unit("m/s").described("grid axis V, strictly increasing"));
+    a->Visit(field("altitude_m", &altitude_m).in_unit("m").described("grid axis h, strictly increasing"));
+    a->Visit(field("insert_trim_point", &insert_trim_point)
+                 .described("insert the trim point's coordinates into the axes (the trim is then a node)"));
+    a->Visit(field("gamma", &gamma).at_least(0).described("relative band Gamma around f_eq"));
+    a->Visit(field("method", &method).described("per-point LPs or one global LP"));
+    a->Visit(field("lambda", &lambda).at_least(0).described("smoothness weight of the global LP"));
+    a->Visit(field("scales", &scales).above(0)
+                 .described("typical sizes of eta_z = [alpha rad, V m/s, h m] (LP scaling)"));
+    a->Visit(field("normalize", &normalize).described("solve the LP in eta_i / scales_i"));
+    a->Visit(field("degenerate_tol", &degenerate_tol).at_least(0)
+                 .described("|eta_i / s_i| at or below it counts as zero"));
+  }
 
   /// @throws InputError naming the field (e.g. "FunctionDecompositionOptions.gamma").
   void Validate() const;

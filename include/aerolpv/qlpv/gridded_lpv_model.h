@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/core/options_schema.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/units.h"
@@ -42,6 +43,16 @@ struct LpvGridOptions {
   /// the interpolated u_eq is not an exact trim, so a simulation started at a
   /// trim that is not a node is not at rest in this model.
   std::optional<Eigen::Vector3d> insert_point;
+
+  /// The grid and the trim settings, described once (core/options_schema.h);
+  /// alpha is shown in degrees. insert_point is per call and not listed.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("alpha_deg", &alpha_rad).shown_in_degrees().described("grid axis alpha, strictly increasing"));
+    a->Visit(field("speed_m_s", &speed_m_s).in_unit("m/s").described("grid axis V, strictly increasing"));
+    a->Visit(field("altitude_m", &altitude_m).in_unit("m").described("grid axis h, strictly increasing"));
+    a->Visit(field("trim", &trim).described("trim solver settings at the nodes"));
+  }
 
   /// @throws InputError naming the field: an axis empty, not finite or not
   /// strictly increasing, a non-finite insert_point, or invalid trim options.

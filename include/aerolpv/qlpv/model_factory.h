@@ -39,13 +39,17 @@ inline constexpr std::array<std::string_view, 6> kModelNames = {"nonlinear", "ql
                                                                 "jacobian-grid", "state", "function"};
 
 /// Options of make_model(); each model uses the fields in the file's table.
+/// Described once in Serialize (core/options_schema.h): the CLI's model
+/// flags (`--trim-alpha`, `--fs-gamma`, `--decomposition`, `--lambda`,
+/// `--on-trim-failure`, the grids), the Python class
+/// `aerolpv.ModelFactoryOptions` and JSON come from it.
 struct ModelFactoryOptions {
-  double trim_alpha_rad = PaperPoint::kAlphaRad;     ///< `--trim-alpha` (deg at the CLI)
-  double trim_speed_m_s = PaperPoint::kSpeed_m_s;    ///< `--trim-speed`
-  double trim_altitude_m = PaperPoint::kAltitude_m;  ///< `--trim-altitude`
-  double gamma = 0.1;                               ///< Function Substitution band Gamma, >= 0
+  double trim_alpha_rad = PaperPoint::kAlphaRad;     ///< shown as trim_alpha_deg
+  double trim_speed_m_s = PaperPoint::kSpeed_m_s;
+  double trim_altitude_m = PaperPoint::kAltitude_m;
+  double gamma = 0.1;                               ///< Function Substitution band Gamma
   DecompositionMethod decomposition_method = DecompositionMethod::kPerPoint;
-  double lambda = 1e-3;                             ///< global LP smoothness weight, >= 0
+  double lambda = 1e-3;                             ///< global LP smoothness weight
   TrimFailurePolicy trim_failure_policy = TrimFailurePolicy::kContinue;
   /// What counts as a trim failure in `jacobian` and `state`.
   TrimFailureCriterion trim_failure_criterion = TrimFailureCriterion::kNotAcceptable;
@@ -58,9 +62,36 @@ struct ModelFactoryOptions {
   /// then at rest in the model (between nodes the interpolated trim is not an
   /// equilibrium).
   bool insert_trim_point = true;
-  /// Grid (and insert_trim_point, scales) of `function`; its gamma, method and
-  /// lambda are overridden by the fields above.
+  /// Grid (and insert_trim_point, scales) of `function`. Its gamma, method
+  /// and lambda are the fields above: Validate rejects values set here that
+  /// differ from them (instead of overriding them silently).
   FunctionDecompositionOptions function_grid;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("trim_alpha_deg", &trim_alpha_rad).shown_in_degrees().on_command_line("trim-alpha")
+                 .described("trim point alpha of `function` / `qlpv-form` and a `jacobian-grid` node"));
+    a->Visit(field("trim_speed_m_s", &trim_speed_m_s).in_unit("m/s").on_command_line("trim-speed")
+                 .described("trim point speed"));
+    a->Visit(field("trim_altitude_m", &trim_altitude_m).in_unit("m").on_command_line("trim-altitude")
+                 .described("trim point altitude"));
+    a->Visit(field("gamma", &gamma).at_least(0).on_command_line("fs-gamma")
+                 .described("Function Substitution tolerance Gamma"));
+    a->Visit(field("decomposition_method", &decomposition_method).on_command_line("decomposition")
+                 .described("Function Substitution LP: per-point or global"));
+    a->Visit(field("lambda", &lambda).at_least(0).described("global LP smoothness weight"));
+    a->Visit(field("trim_failure_policy", &trim_failure_policy).on_command_line("on-trim-failure")
+                 .described("re-trimming models (jacobian, jacobian-grid, state) where trim fails: stop or continue"));
+    a->Visit(field("trim_failure_criterion", &trim_failure_criterion)
+                 .described("what counts as a trim failure in jacobian and state"));
+    a->Visit(field("grid_failure_criterion", &grid_failure_criterion)
+                 .described("what counts as a failed node in jacobian-grid"));
+    a->Visit(field("insert_trim_point", &insert_trim_point)
+                 .described("insert the trim point into the jacobian-grid axes"));
+    a->Visit(field("jacobian_grid", &jacobian_grid).described("grid of jacobian-grid"));
+    a->Visit(field("function_grid", &function_grid)
+                 .described("grid of function (its gamma, method, lambda: the fields above)"));
+  }
 
   /// @throws InputError naming the field.
   void Validate() const;

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/core/enum_names.h"
+#include "aerolpv/core/options_schema.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/sim/signals.h"
@@ -46,30 +47,54 @@ std::string_view to_string(IntegratorKind kind);
 /// Parses `dopri5` or `rk4`; throws InputError quoting `name` otherwise.
 IntegratorKind parse_integrator_kind(std::string_view name);
 
-/// Settings of `simulate`.
+/// Settings of `simulate`. The fields, their units and ranges are described
+/// once, in Serialize (core/options_schema.h): the CLI flags (`--duration`,
+/// `--rate`, `--integrator`, `--rtol`, `--atol`, `--max-step`, `--min-step`,
+/// `--step`), the Python class `aerolpv.SimulationOptions` and JSON come from it.
 struct SimulationOptions {
   IntegratorKind integrator = IntegratorKind::kDopri5;
-  /// Simulated time, s, in (0, 1e6].
+  /// Simulated time, s.
   double duration_s = 60.0;
-  /// Output sample rate, Hz, in (0, 1e4]; samples at k / rate and at the end
-  /// (at most 1e7 samples).
+  /// Output sample rate, Hz; samples at k / rate and at the end (at most 1e7
+  /// samples).
   double output_rate_hz = 10.0;
-  /// DOPRI5 relative tolerance, in [1e-14, 1].
+  /// DOPRI5 relative tolerance.
   double rtol = 1e-8;
   /// DOPRI5 absolute tolerance, state-scaled: state i uses
   /// atol * max(1, |x0_i|) in its own SI unit, where x0 is the initial state.
   /// So it is absolute for the angles and rates (rad, rad/s) and relative to
-  /// the trim value for speed (m/s) and altitude (m). In (0, 1].
+  /// the trim value for speed (m/s) and altitude (m).
   double atol = 1e-10;
-  /// Largest DOPRI5 step, s (> 0, finite).
+  /// Largest DOPRI5 step, s.
   double max_step_s = 1.0;
-  /// Smallest DOPRI5 step, s (> 0, < max_step_s); below it the run ends with
+  /// Smallest DOPRI5 step, s (< max_step_s); below it the run ends with
   /// SimulationStatus::kStepSizeCollapse.
   double min_step_s = 1e-10;
-  /// Nominal RK4 step, s (> 0; at most 1e9 steps per run).
+  /// Nominal RK4 step, s (at most 1e9 steps per run).
   double fixed_step_s = 0.01;
 
-  /// Throws InputError naming the first field that is out of range.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("integrator", &integrator).described("dopri5 (adaptive, default) or rk4 (fixed step)"));
+    a->Visit(field("duration_s", &duration_s).above(0).at_most(1e6).in_unit("s").on_command_line("duration")
+                 .described("simulated time"));
+    a->Visit(field("output_rate_hz", &output_rate_hz).above(0).at_most(1e4).in_unit("Hz").on_command_line("rate")
+                 .described("output samples per second"));
+    a->Visit(field("rtol", &rtol).at_least(1e-14).at_most(1).described("DOPRI5 relative tolerance"));
+    a->Visit(field("atol", &atol).above(0).at_most(1)
+                 .described("DOPRI5 absolute tolerance (state-scaled: times max(1, |x0_i|))"));
+    a->Visit(field("max_step_s", &max_step_s).above(0).at_most(1e6).in_unit("s").on_command_line("max-step")
+                 .described("largest DOPRI5 step"));
+    a->Visit(field("min_step_s", &min_step_s).above(0).at_most(1e6).in_unit("s").on_command_line("min-step")
+                 .described("smallest DOPRI5 step (below it the run ends: step_size_collapse)"));
+    a->Visit(field("fixed_step_s", &fixed_step_s).above(0).at_most(1e6).in_unit("s").on_command_line("step")
+                 .described("RK4 step"));
+  }
+
+  /// Checks each field's range (naming it: `SimulationOptions.rtol = 0 is
+  /// outside [1e-14, 1]`) and the limits between fields (min_step_s <
+  /// max_step_s, at most 1e7 samples and 1e9 RK4 steps).
+  /// @throws InputError
   void Validate() const;
 };
 

@@ -38,6 +38,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/core/enum_names.h"
+#include "aerolpv/core/options_schema.h"
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/error.h"  // InputError, thrown for invalid arguments
@@ -86,14 +87,26 @@ std::string_view to_string(FixedEffector effector);
 
 /// Options of the trim solver. Defaults work for the B747 envelope.
 struct TrimOptions {
-  int max_iterations = 60;          ///< Newton iterations per start, >= 1
-  double tolerance = 1e-11;         ///< on the scaled residual norm (g units), > 0
-  int max_restarts = 6;             ///< extra initial guesses tried after a failed start, >= 0
+  int max_iterations = 60;          ///< Newton iterations per start
+  double tolerance = 1e-11;         ///< on the scaled residual norm (g units)
+  int max_restarts = 6;             ///< extra initial guesses tried after a failed start
   /// Warm start of the controls (e.g. a converged neighbour). In the
   /// alpha-free modes only the free effector and the thrust are used.
+  /// Per call, not a setting: not in the schema.
   std::optional<Input> initial_guess;
   /// Warm start of alpha (rad) in the alpha-free modes; ignored in paper mode.
   std::optional<double> initial_alpha_rad;
+
+  /// The solver settings, described once (core/options_schema.h).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(field("max_iterations", &max_iterations).at_least(1).at_most(10000)
+                 .described("Newton iterations per start"));
+    a->Visit(field("tolerance", &tolerance).above(0).at_most(1)
+                 .described("on the scaled residual norm, g"));
+    a->Visit(field("max_restarts", &max_restarts).at_least(0).at_most(1000)
+                 .described("extra initial guesses tried after a failed start"));
+  }
   void Validate() const;            ///< @throws InputError naming the bad field
 };
 

@@ -35,6 +35,13 @@ if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
   set_tests_properties(python_tests PROPERTIES
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AEROLPV_CLI=$<TARGET_FILE:aerolpv_cli>;AEROLPV_DATA_DIR=${CMAKE_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")
+  # The CR-2144 corrections refitted through the in-tree package and compared
+  # with data/b747/corrections (exit 1 on a node difference > 5e-5); about 2 s.
+  add_test(NAME fit_corrections_check
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fit_corrections.py --check --quiet)
+  set_tests_properties(fit_corrections_check PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
 # No two folders of the library include each other (issue 11), and no library

@@ -11,22 +11,23 @@ at SL, 20,000 and 40,000 ft:
     d(dCm)/dM = cm_m_CR2144(M, h) - Cm_M_model(M, h)     (cell midpoints, 0.02 in Mach)
 
 integrated from the first Mach of each curve (dCm = 0 there, held outside the
-curve). Cm_M_model is the exact AD derivative reported by
-`aerolpv derivatives` (the program itself, not a re-implementation) at the
-stabilizer trim (elevator 0) at 636,636 lb, Iyy 3.31e7 slug ft^2, cg 0.25,
-with the configuration the correction is meant for (complete model, cruise
-drag and Cm(alpha, M) corrections on, load-factor terms off).
+curve). Cm_M_model is the exact AD derivative of the C++ model, from the
+Python bindings: aerolpv.stability_derivatives (the computation and JSON of
+`aerolpv derivatives --json`) at the stabilizer trim (elevator 0) at
+636,636 lb, Iyy 3.31e7 slug ft^2, cg 0.25, with the configuration the
+correction is meant for (complete model, cruise drag and Cm(alpha, M)
+corrections on, load-factor terms off; the CLI flags of CONFIG).
 
 Writes data/b747/corrections/dCm_mach_slope_mach_alt.csv and
 data/b747/corrections/cm_mach_slope_fit.json.
-Usage: /usr/bin/python3 tools/fit_cm_mach_slope.py [path/to/aerolpv]
+Usage: PYTHONPATH=<build>/python /usr/bin/python3 tools/fit_cm_mach_slope.py
 """
 import csv
 import json
 import math
-import subprocess
-import sys
 from pathlib import Path
+
+import aerolpv
 
 REPO = Path(__file__).resolve().parent.parent
 SHEETS = REPO / "data/b747/cr2144/cr2144_p220_222_mach_derivatives_digitised.csv"
@@ -37,7 +38,8 @@ STEP = 0.02
 MACH_AXIS = [round(0.29 + STEP * i, 2) for i in range(34)]  # 0.29 ... 0.95: the FC Machs 0.50, 0.70, 0.80, 0.90 are cell midpoints
 WEIGHT_KG = 636636 * 0.45359237
 IYY = 3.31e7 * 1.3558179483314
-CONFIG = ["--aero", "complete", "--drag-correction", "--cm-correction", "--no-load-factor"]
+CONFIG = ["--aero", "complete", "--drag-correction", "--cm-correction", "--no-load-factor"]  # as the CLI spells it
+AERO = aerolpv.AeroOptions("complete", cruise_drag_correction=True, cm_mach_correction=True, load_factor_terms=False)
 
 
 def read_curve(quantity, altitude):
@@ -58,18 +60,19 @@ def interp(pts, m):
     return pts[-1][1]
 
 
-def model_cm_mach(exe, mach, alt_ft):
-    cmd = [exe, "derivatives", *CONFIG, "--mode", "conventional", "--mach", f"{mach:.4f}", "--altitude",
-           f"{alt_ft * 0.3048:.3f}", "--mass-kg", f"{WEIGHT_KG:.3f}", "--iyy-kg-m2", f"{IYY:.1f}", "--json"]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    j = json.loads(out)
+def model_cm_mach(aircraft, mach, alt_ft):
+    # Mach and altitude rounded as the CLI flags were given (--mach .4f, --altitude .3f)
+    j = aerolpv.stability_derivatives(aircraft, mode="conventional", mach=float(f"{mach:.4f}"),
+                                      altitude_m=float(f"{alt_ft * 0.3048:.3f}"), fixed="elevator",
+                                      fixed_value_deg=0.0, aero=AERO)
     if not j["trim"]["converged"]:
         raise RuntimeError(f"trim did not converge at M {mach}, {alt_ft} ft")
     return j["nondimensional"]["Cm"]["mach"]
 
 
 def main():
-    exe = sys.argv[1] if len(sys.argv) > 1 else str(REPO / "build/aerolpv")
+    aircraft = aerolpv.load_b747(data_dir=str(REPO / "data"), mass_kg=float(f"{WEIGHT_KG:.3f}"),
+                                 iyy_kg_m2=float(f"{IYY:.1f}"))
     columns, report = {}, {"generated_by": "tools/fit_cm_mach_slope.py", "configuration": " ".join(CONFIG),
                            "weight_lb": 636636.0, "step_mach": STEP, "curves": {}}
     for label, alt_ft in ALTITUDES:
@@ -80,7 +83,7 @@ def main():
             dcm[m] = value
             mid = m + STEP / 2
             if lo - 1e-9 <= mid <= hi + 1e-9 and m < MACH_AXIS[-1]:
-                model = model_cm_mach(exe, mid, alt_ft)
+                model = model_cm_mach(aircraft, mid, alt_ft)
                 published = interp(pts, mid)
                 value += (published - model) * STEP
                 cells.append({"mach": round(mid, 3), "cm_m_cr2144": round(published, 4),

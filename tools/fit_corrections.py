@@ -9,15 +9,29 @@ Reads only repository files (data/b747/...) and writes
 
 and prints the same summary. See docs/data.md ("Corrections") for the method.
 
-The aerodynamic model and the equations of motion are re-implemented here,
-line for line from include/aerolpv/aero/aero_coefficients.h and
-include/aerolpv/model/longitudinal_dynamics.h (same tables, same bilinear
-interpolation with clamping, same ISA, same closed-form alphadot / n_z loop),
-so that the fit sees exactly what the C++ model computes. The C++ tests
-(tests/aero/corrections_test.cc) check the result independently through the
-C++ trim against the CR-2144 files.
+The model is the C++ model itself, through the Python bindings (`aerolpv`); the
+script has no physics of its own:
+  * the aircraft: aerolpv.load_aircraft(data/b747, mass_kg=636,636 lb) for the fit and
+    its reports (Iyy and x_cg 0.25 of aircraft.json), aircraft.json's weight for the
+    paper point and the paper's envelope;
+  * the trims: trim_conventional (level flight, stabilizer-trimmed, elevator 0) and
+    trim_level_flight (the paper's trim at alpha 2.29 deg);
+  * CD, CL_star, Mach and Cm at a state: Aircraft.flight_quantities; the speed for a
+    Mach number from the model's ISA speed of sound (V / Mach at that altitude); the
+    static Cm (no alphadot, no n_z term) with AeroOptions alpha_dot_terms and
+    load_factor_terms off; dCD/dCL_star by moving CL_star with the pitch rate;
+  * AeroOptions switches the corrections being fitted (cruise_drag_correction,
+    cm_mach_correction) off or on; cm_mach_slope_correction (fitted afterwards by
+    tools/fit_cm_mach_slope.py on top of these two) stays off. A trial correction
+    table reaches the model as a CSV file in a temporary copy of aircraft.json
+    whose corrections point to it (every other table is the repository's file).
+What stays here is the fit: reading the CR-2144 curves, the bilinear weights of
+the correction's nodes (the fit is linear in them; checked against the model's
+CD at every fitted trim), the least-squares programmes, the reports and the CSV
+files. The C++ tests (tests/aero/corrections_test.cc) check the result
+independently against the CR-2144 files; ctest runs `--check` (fit_corrections_check).
 
-Usage:  /usr/bin/python3 tools/fit_corrections.py [--check]
+Usage:  PYTHONPATH=<build>/python /usr/bin/python3 tools/fit_corrections.py [--check]
   --check   fit and compare with the files on disk, write nothing (exit 1 if
             the tables on disk differ from a fresh fit by more than 5e-5).
 """
@@ -29,27 +43,31 @@ import datetime
 import json
 import math
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
+
+try:
+    import aerolpv
+except ImportError as e:
+    sys.exit(f"fit_corrections.py needs the aerolpv Python package (PYTHONPATH=<build>/python): {e}")
 
 ROOT = Path(__file__).resolve().parent.parent
 B747 = ROOT / "data" / "b747"
 OUT = B747 / "corrections"
 SCRIPT = "tools/fit_corrections.py"
 
+# Unit conversions of the source data (ft, lb, deg); the model itself is SI.
 DEG = math.pi / 180.0
 FT = 0.3048
 LB = 0.45359237
-LBF = 4.4482216152605
-SLUGFT2 = 1.3558179483314
-G0 = 9.80665
 
 # CR-2144 Section IX heavy weight (Table IX-3 FC3-10, Fig. IX-6): the fit weight.
 W_FIT_LB = 636636.0
 ALT_FT = {"SL": 0.0, "20K": 20000.0, "40K": 40000.0}
 
-# ---------------------------------------------------------------- tables
+# ---------------------------------------------------------------- tables (the fit's unknowns)
 
 
 def _content_lines(path: Path):
@@ -59,17 +77,9 @@ def _content_lines(path: Path):
             yield [c.strip() for c in s.split(",")]
 
 
-class Table1D:
-    def __init__(self, x, y):
-        self.x = np.asarray(x, float)
-        self.y = np.asarray(y, float)
-
-    def __call__(self, x):
-        return float(np.interp(x, self.x, self.y))  # np.interp clamps at the ends
-
-
 class Table2D:
-    """Bilinear, clamped at the ends: the C++ Table2D (tables/table.h)."""
+    """Node values on a grid and their bilinear weights, clamped at the ends (tables/table.h, linear):
+    the fit is linear in the node values of the correction."""
 
     def __init__(self, rows, cols, z):
         self.rows = np.asarray(rows, float)
@@ -106,12 +116,9 @@ class Table2D:
 
 
 def read_table(path: Path):
+    """A 2-D table file (corner cell, column breakpoints; rows of breakpoint, values)."""
     lines = list(_content_lines(path))
-    header = lines[0]
-    if header[1] == "value":
-        data = np.array([[float(v) for v in l] for l in lines[1:]])
-        return Table1D(data[:, 0], data[:, 1])
-    cols = [float(v) for v in header[1:]]
+    cols = [float(v) for v in lines[0][1:]]
     data = np.array([[float(v) for v in l] for l in lines[1:]])
     return Table2D(data[:, 0], cols, data[:, 1:])
 
@@ -122,225 +129,140 @@ def read_csv_records(path: Path):
     return [dict(zip(keys, l)) for l in lines[1:]]
 
 
-# ---------------------------------------------------------------- aircraft
+# ---------------------------------------------------------------- the model (aerolpv)
+
+_TMP = tempfile.TemporaryDirectory(prefix="fit_corrections_")
+_AIRCRAFT = {}  # (weight_lb, id(dcd), id(dcm)) -> (aerolpv.Aircraft, dcd, dcm)
 
 
-class Aircraft:
-    def __init__(self, weight_lb=None):
-        cfg = json.loads((B747 / "aircraft.json").read_text())
-        g, m, p = cfg["geometry"], cfg["mass"], cfg["propulsion"]
-        self.S = g["wing_area_ft2"] * FT * FT
-        self.c = g["mean_chord_ft"] * FT
-        self.aw_off = g["alpha_w_offset_deg"] * DEG
-        self.xref = g["moment_reference_mac"]
-        self.weight_lb = m["weight_lb"] if weight_lb is None else weight_lb
-        self.mass = self.weight_lb * LB
-        self.iyy = m["iyy_slug_ft2"] * SLUGFT2
-        self.xcg = m["xcg_mac"]
-        self.n_eng = p["engines"]
-        self.z_t = p["thrust_arm_ft"] * FT
-        self.eps = p["thrust_inclination_deg"] * DEG
-        self.t = {k: read_table(B747 / v) for k, v in cfg["tables"].items()}
-        self.files = dict(cfg["tables"])
+def _write_trial_table(path: Path, corner: str, tab: Table2D):
+    lines = [corner + "," + ",".join(repr(float(c)) for c in tab.cols)]
+    for r, row in zip(tab.rows, tab.z):
+        lines.append(repr(float(r)) + "," + ",".join(repr(float(v)) for v in row))
+    path.write_text("\n".join(lines) + "\n")
 
 
-def isa(alt_m):
-    """The C++ isa() (atmosphere/isa.h), troposphere and tropopause layers."""
-    r0, R, T0, p0, L0 = 6356766.0, 287.05287, 288.15, 101325.0, -0.0065
-    h = r0 * alt_m / (r0 + alt_m)
-    T1 = T0 + L0 * 11000.0
-    if h <= 11000.0:
-        T = T0 + L0 * h
-        p = p0 * (T / T0) ** (-G0 / (L0 * R))
-    else:
-        p1 = p0 * (T1 / T0) ** (-G0 / (L0 * R))
-        T = T1
-        p = p1 * math.exp(-G0 * (h - 11000.0) / (R * T1))
-    rho = p / (R * T)
-    return T, p, rho, math.sqrt(1.4 * R * T)
-
-
-# ---------------------------------------------------------------- the model
-
-
-class Options:
-    def __init__(self, model="reduced", dcd=None, dcm=None):
-        self.model, self.dcd, self.dcm = model, dcd, dcm
-
-
-def aero_terms(ac, opt, alpha, q, V, h, M, de, sig):
-    """aero_terms() of aero_coefficients.h."""
-    t = ac.t
-    aw = (alpha + ac.aw_off) / DEG
-    alt_ft = h / FT
-    xcg_pct = ac.xcg * 100.0
-    hcv = 0.5 * ac.c / V
-    qhat = q * hcv
-    de_deg, sig_deg = de / DEG, sig / DEG
-    ka = t["k_alpha"](aw, 0.0)
-    cl_basic = t["cl_basic"](aw, M)
-    cl_q = t["cl_q"](M, alt_ft) * t["cl_q_cg_factor"](xcg_pct)
-    cl_el = t["cl_elevator_inboard"](M, alt_ft) + t["cl_elevator_outboard"](M, alt_ft)
-    cl_controls = ka * cl_el * de_deg
-    cl_static = cl_basic + cl_q * qhat + cl_controls
-    cm_basic = t["cm_basic"](aw, 0.0)
-    if opt.dcm is not None:
-        cm_basic += opt.dcm(aw, M)
-    cm_q = t["cm_q"](M, alt_ft)
-    cm_st = t["cm_stabilizer"](alt_ft, M)
-    cm_el = t["cm_elevator_inboard"](alt_ft, M) + t["cm_elevator_outboard"](alt_ft, M)
-    cm_static = cm_basic + cm_q * qhat + ka * cm_st * sig_deg + ka * cm_el * de_deg
-    dcm_dad = t["cm_alphadot"](M, alt_ft) * t["cm_alphadot_cg_factor"](xcg_pct) * hcv
-    dcl_dad = dcl_dnz = dcm_dnz = 0.0
-    if opt.model == "complete":
-        cl_stab = ka * t["cl_stabilizer"](M, alt_ft) * sig_deg
-        cl_controls += cl_stab
-        cl_static += t["cl_aeroelastic"](M, alt_ft) + t["cl_alpha_aeroelastic"](M, alt_ft) * aw + cl_stab
-        cm_static += t["cm_aeroelastic"](M, alt_ft) + t["cm_alpha_aeroelastic"](M, alt_ft) * aw
-        dcl_dad = t["cl_alphadot"](M) * hcv
-        dcl_dnz = t["cl_nz"](M, alt_ft)
-        dcm_dnz = t["cm_nz"](alt_ft, M)
-    return dict(cl_static=cl_static, cl_controls=cl_controls, dcl_dad=dcl_dad, dcl_dnz=dcl_dnz,
-                cm_static=cm_static, dcm_dad=dcm_dad, dcm_dnz=dcm_dnz)
-
-
-def drag_coefficient(ac, opt, cl_star, M, alpha, sig):
-    cd = ac.t["cd_mach"](cl_star, M)
-    if opt.dcd is not None:
-        cd += opt.dcd(cl_star, M)
-    if opt.model == "complete":
-        aw = (alpha + ac.aw_off) / DEG
-        cd += ac.t["cd_stabilizer"](aw, 0.0) * (sig / DEG)
-    return cd
-
-
-def derivatives(ac, opt, x, u):
-    """longitudinal_derivatives() of longitudinal_dynamics.h; returns (xdot, quantities)."""
-    alpha, q, V, theta, h = x
-    de, sig, thrust = u
-    g, m = G0, ac.mass
-    _, _, rho, a = isa(h)
-    qbar = 0.5 * rho * V * V
-    M = V / a
-    qs = qbar * ac.S
-    ca, sa, cth, sth = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
-    ceps, seps = math.cos(ac.eps), math.sin(ac.eps)
-    tt = ac.n_eng * thrust
-    at = aero_terms(ac, opt, alpha, q, V, h, M, de, sig)
-    gamma = theta - alpha
-    big_p = q + (-tt * (sa * ceps + ca * seps) + m * g * math.cos(gamma)) / (m * V)
-    big_q = qs / (m * V)
-    cl = (at["cl_static"] + at["dcl_dad"] * big_p) / (1.0 + at["dcl_dad"] * big_q - at["dcl_dnz"] * qs / (m * g))
-    alpha_dot = big_p - big_q * cl
-    nz = qs * cl / (m * g)
-    cl_star = cl - at["cl_controls"]
-    cd = drag_coefficient(ac, opt, cl_star, M, alpha, sig)
-    fx = -qs * (cd * ca - cl * sa) + tt * ceps - m * g * sth
-    fz = -qs * (cd * sa + cl * ca) - tt * seps + m * g * cth
-    cn = cl * ca + cd * sa
-    cm_ref = at["cm_static"] + at["dcm_dad"] * alpha_dot + at["dcm_dnz"] * nz
-    cm_aero = cm_ref + cn * (ac.xcg - ac.xref)
-    my = qs * ac.c * cm_aero + tt * ac.z_t
-    xdot = np.array([(-fx * sa + fz * ca) / (m * V) + q, my / ac.iyy, (fx * ca + fz * sa) / m, q, V * math.sin(gamma)])
-    return xdot, dict(mach=M, qbar=qbar, cl=cl, cd=cd, cl_star=cl_star, cm=cm_aero, nz=nz, terms=at)
-
-
-def _scaled_residual(ac, opt, alpha, V, h, u):
-    xd, qty = derivatives(ac, opt, (alpha, 0.0, V, alpha, h), u)
-    return np.array([xd[2] / G0, xd[0] * V / G0, xd[1] * ac.iyy / (ac.mass * G0 * ac.c)]), qty
-
-
-def _newton(f, z0, tol=1e-12, max_it=60):
-    """Damped Newton with a central-difference Jacobian and backtracking (as the C++ trim, which uses AD)."""
-    z = np.array(z0, float)
-    r = f(z)
-    n = np.linalg.norm(r)
-    for _ in range(max_it):
-        if n <= tol:
-            break
-        J = np.empty((len(z), len(z)))
-        for k in range(len(z)):
-            e = np.zeros(len(z))
-            e[k] = 1e-7
-            J[:, k] = (f(z + e) - f(z - e)) / 2e-7
-        step = np.linalg.solve(J, -r)
-        lam = 1.0
-        while lam > 1e-6:
-            zt = z + lam * step
-            rt = f(zt)
-            if np.linalg.norm(rt) < (1 - 1e-4 * lam) * n:
-                z, r, n = zt, rt, np.linalg.norm(rt)
-                break
-            lam *= 0.5
+def aircraft(weight_lb=None, dcd=None, dcm=None):
+    """aerolpv.Aircraft of data/b747 (at weight_lb; None: aircraft.json's weight) whose cd_cruise /
+    cm_mach corrections are the trial tables dcd / dcm (None: the files on disk, which the fit never
+    switches on). Loaded once per set of tables."""
+    key = (weight_lb, id(dcd), id(dcm))
+    if key not in _AIRCRAFT:
+        mass_kg = None if weight_lb is None else weight_lb * LB
+        if dcd is None and dcm is None:
+            ac = aerolpv.load_aircraft(str(B747), mass_kg=mass_kg)
         else:
-            break
-    return z, n
+            d = Path(_TMP.name) / f"trial{len(_AIRCRAFT)}"
+            d.mkdir()
+            cfg = json.loads((B747 / "aircraft.json").read_text())
+            for section, keys in (("tables", None), ("propulsion", ("max_thrust_fraction_table", "idle_thrust_fraction_table")),
+                                  ("corrections", None)):
+                for k in keys or [k for k in cfg[section] if not k.startswith("_")]:
+                    cfg[section][k] = str(B747 / cfg[section][k])
+            if dcd is not None:
+                _write_trial_table(d / "dcd.csv", "CL_star\\mach", dcd)
+                cfg["corrections"]["cd_cruise"] = str(d / "dcd.csv")
+            if dcm is not None:
+                _write_trial_table(d / "dcm.csv", "alpha_w_deg\\mach", dcm)
+                cfg["corrections"]["cm_mach"] = str(d / "dcm.csv")
+            (d / "aircraft.json").write_text(json.dumps(cfg, indent=1))
+            ac = aerolpv.load_aircraft(str(d), mass_kg=mass_kg)
+        _AIRCRAFT[key] = (ac, dcd, dcm)  # the tables are kept alive with their ids
+    return _AIRCRAFT[key][0]
 
 
-def _solve(f, guesses, what):
-    best = None
-    for g in guesses:
-        z, n = _newton(f, g)
-        if n <= 1e-11:
-            return z
-        if best is None or n < best[1]:
-            best = (z, n)
-    raise RuntimeError(f"{what} did not converge (residual {best[1]:.2e})")
+def speed_at(mach, alt_m):
+    """True airspeed at a Mach number: the model's speed of sound (ISA, atmosphere/isa.h) at alt_m."""
+    fq = aircraft().flight_quantities([0.0, 0.0, 100.0, 0.0, alt_m], [0.0, 0.0, 0.0])
+    return mach * (100.0 / fq["mach"])
 
 
-def trim_paper(ac, opt, alpha, V, h):
-    """trim_level_flight(): level flight at (alpha, V, h), solving (elevator, stabilizer, thrust)."""
-    ts = ac.mass * G0 / ac.n_eng
-
-    def f(z):
-        return _scaled_residual(ac, opt, alpha, V, h, (z[0], z[1], z[2] * ts))[0]
-
-    z = _solve(f, [(0.0, 0.0, 0.06), (-5 * DEG, 2 * DEG, 0.06), (5 * DEG, -4 * DEG, 0.06)], "paper-mode trim")
-    _, qty = _scaled_residual(ac, opt, alpha, V, h, (z[0], z[1], z[2] * ts))
-    return dict(alpha_deg=alpha / DEG, elevator_deg=z[0] / DEG, stabilizer_deg=z[1] / DEG,
-                thrust_n=z[2] * ts, cd=qty["cd"], cl=qty["cl"], cl_star=qty["cl_star"], mach=qty["mach"])
+class TrimFailed(RuntimeError):
+    pass
 
 
-def trim_stab(ac, opt, V, h):
-    """Level flight at (V, h) trimmed with the stabilizer, elevator 0: solves (alpha, sigma, thrust).
-    Equivalent to trim_level_flight() at the alpha for which its elevator is zero."""
-    ts = ac.mass * G0 / ac.n_eng
+class Model:
+    """The C++ model in one configuration: the aircraft at weight_lb with the trial corrections
+    dcd / dcm switched on (None: off) in the aerodynamic model `kind` ('reduced' or 'complete')."""
 
-    def f(z):
-        return _scaled_residual(ac, opt, z[0], V, h, (0.0, z[1], z[2] * ts))[0]
+    def __init__(self, kind, dcd=None, dcm=None, weight_lb=W_FIT_LB):
+        self.kind, self.weight_lb = kind, weight_lb
+        self.ac = aircraft(weight_lb, dcd, dcm)
+        flags = dict(cruise_drag_correction=dcd is not None, cm_mach_correction=dcm is not None,
+                     cm_mach_slope_correction=False)
+        self.aero = aerolpv.AeroOptions(kind, **flags)
+        # Cm without the alphadot and n_z terms (aero_terms' cm_static; at x_cg = 0.25 MAC no transfer)
+        self.aero_static = aerolpv.AeroOptions(kind, alpha_dot_terms=False, load_factor_terms=False, **flags)
+        lim = self.ac.limits
+        self.alpha_limits_deg = (lim.alpha_min_deg, lim.alpha_max_deg)
 
-    z = _solve(f, [(3 * DEG, -1 * DEG, 0.06), (8 * DEG, -2 * DEG, 0.1), (0.0, 0.0, 0.05)],
-               f"stabilizer trim at V = {V:.2f} m/s, h = {h:.0f} m")
-    _, qty = _scaled_residual(ac, opt, z[0], V, h, (0.0, z[1], z[2] * ts))
-    return dict(alpha=z[0], sigma=z[1], thrust_n=z[2] * ts, V=V, h=h, **qty)
+    def quantities(self, x, u, aero=None):
+        return self.ac.flight_quantities(np.asarray(x, float), np.asarray(u, float), aero or self.aero)
 
+    def _result(self, r):
+        fq = self.quantities(r.x, r.u)
+        return dict(alpha=float(r.x[0]), elevator=float(r.u[0]), sigma=float(r.u[1]), thrust_n=float(r.u[2]),
+                    V=float(r.x[2]), h=float(r.x[4]), x=np.array(r.x), u=np.array(r.u),
+                    mach=fq["mach"], cl=fq["cl"], cd=fq["cd"], cl_star=fq["cl_star"])
 
-ALPHA_LIMITS_DEG = tuple(json.loads((B747 / "aircraft.json").read_text())["limits"]["alpha_deg"])
+    def trim_stab(self, V, h):
+        """Level flight at (V, h) trimmed with the stabilizer, elevator 0 (trim_conventional):
+        alpha, stabilizer and thrust solved."""
+        r = aerolpv.trim_conventional(self.ac, V, h, gamma_deg=0.0, fixed="elevator", fixed_value_deg=0.0,
+                                      aero=self.aero)
+        if not r.converged:
+            raise TrimFailed(f"stabilizer trim at V = {V:.2f} m/s, h = {h:.0f} m did not converge "
+                             f"(residual {r.residual_norm:.2e}): {r.message}")
+        return self._result(r)
 
+    def trim_or_none(self, V, h):
+        """trim_stab(), or None when level flight is not possible inside the data range (CL above the
+        table's maximum: the trim fails or lands outside limits.alpha_deg of aircraft.json)."""
+        try:
+            tr = self.trim_stab(V, h)
+        except TrimFailed:
+            return None
+        if not (self.alpha_limits_deg[0] <= tr["alpha"] / DEG <= self.alpha_limits_deg[1]):
+            return None
+        return tr
 
-def trim_or_none(ac, opt, V, h):
-    """trim_stab(), or None when level flight is not possible inside the data range (CL above the table's
-    maximum: the trim fails or lands outside limits.alpha_deg of aircraft.json)."""
-    try:
-        tr = trim_stab(ac, opt, V, h)
-    except RuntimeError:
-        return None
-    if not (ALPHA_LIMITS_DEG[0] <= tr["alpha"] / DEG <= ALPHA_LIMITS_DEG[1]):
-        return None
-    return tr
+    def trim_paper(self, alpha_deg, V, h):
+        """trim_level_flight(): level flight at (alpha, V, h), solving (elevator, stabilizer, thrust)."""
+        r = aerolpv.trim_level_flight(self.ac, alpha_deg, V, h, aero=self.aero)
+        if not r.converged:
+            raise TrimFailed(f"paper-mode trim did not converge: {r.message}")
+        t = self._result(r)
+        return dict(alpha_deg=t["alpha"] / DEG, elevator_deg=t["elevator"] / DEG, stabilizer_deg=t["sigma"] / DEG,
+                    thrust_n=t["thrust_n"], cd=t["cd"], cl=t["cl"], cl_star=t["cl_star"], mach=t["mach"])
 
+    def cm_alpha(self, tr, step_deg=1.0):
+        """Static Cm_alpha about 0.25 MAC at a trim (per rad): central difference over alpha +-step_deg of
+        the model's Cm without the alphadot and n_z terms, at the trim's q = 0, V, h, stabilizer, elevator 0."""
+        p = self.ac.params
+        if p.xcg_mac != p.moment_reference_mac:
+            raise RuntimeError("cm_alpha: x_cg is not the moment reference (0.25 MAC); Cm would carry a transfer term")
+        s = step_deg * DEG
 
-def cm_alpha_at(ac, opt, tr, step_deg=1.0):
-    """Static Cm_alpha about 0.25 MAC at a trim (per rad): central difference of aero_terms' Cm_static
-    (Cm without the alphadot and n_z terms; x_cg = 0.25 so no transfer) over +-step_deg."""
-    def cm(a):
-        return aero_terms(ac, opt, a, 0.0, tr["V"], tr["h"], tr["mach"], 0.0, tr["sigma"])["cm_static"]
-    s = step_deg * DEG
-    return (cm(tr["alpha"] + s) - cm(tr["alpha"] - s)) / (2 * s)
+        def cm(a):
+            x = tr["x"].copy()
+            x[0] = a
+            return self.quantities(x, [0.0, tr["sigma"], tr["thrust_n"]], self.aero_static)["cm"]
+        return (cm(tr["alpha"] + s) - cm(tr["alpha"] - s)) / (2 * s)
 
-
-def speed_at(mach, alt_ft):
-    return mach * isa(alt_ft * FT)[3]
+    def polar_slope(self, tr, e=1e-3):
+        """dCD/dCL_star of the model's drag tables at the trim's CL_star and Mach: central difference over
+        CL_star +-e, CL_star moved by the pitch rate (CD depends on q only through CL_star; Mach, alpha and
+        the stabilizer stay)."""
+        def at(q):
+            x = tr["x"].copy()
+            x[1] = q
+            fq = self.quantities(x, tr["u"])
+            return fq["cl_star"], fq["cd"]
+        c0, _ = at(0.0)
+        c1, _ = at(1e-2)
+        dq = e * 1e-2 / (c1 - c0)  # CL_star is linear in q (CL_q qhat)
+        (cp, dp), (cm_, dm) = at(dq), at(-dq)
+        return (dp - dm) / (cp - cm_)
 
 
 # ---------------------------------------------------------------- CR-2144 data
@@ -400,10 +322,16 @@ def fit_drag(fig, der, log):
     programme is re-solved until the nodes stop moving."""
     from scipy.optimize import minimize
 
-    ac = Aircraft(W_FIT_LB)
     nr, nc = len(CD_CL), len(CD_M)
     grid = Table2D(CD_CL, CD_M, np.zeros((nr, nc)))
-    base_nodes = np.array([[ac.t["cd_mach"](cl, m) for m in CD_M] for cl in CD_CL])
+    # The base table CD_Mach(CL_star, M) (the file aircraft.json names) at the correction's nodes: the
+    # constraints are on the corrected CD. Its grid is a subset of the correction's, so the correction's
+    # bilinear weights reproduce it exactly; checked below against the model's CD at every fitted trim.
+    base = read_table(B747 / json.loads((B747 / "aircraft.json").read_text())["tables"]["cd_mach"])
+    if not (set(base.rows) <= set(CD_CL) and set(base.cols) <= set(CD_M)):
+        raise RuntimeError("the CD_Mach table's breakpoints are not nodes of the correction (CD_CL x CD_M)")
+    base_nodes = np.array([[base(cl, m) for m in CD_M] for cl in CD_CL])
+    uncorrected = {k: Model(k) for k in ("reduced", "complete")}
     free = cd_free_mask()
     idx = -np.ones(free.shape, int)
     idx[free] = np.arange(free.sum())
@@ -473,7 +401,7 @@ def fit_drag(fig, der, log):
     dcd = Table2D(CD_CL, CD_M, np.zeros(free.shape))
     x = np.zeros(nfree)
     for it in range(8):
-        opt = Options("reduced", dcd=dcd)
+        reduced = Model("reduced", dcd=dcd)
         rows, rhs = [], []
 
         def add(entries, target, w):
@@ -481,14 +409,25 @@ def fit_drag(fig, der, log):
             rows.append(r * w)
             rhs.append((target - c0) * w)
 
+        def add_correction(entries, target, w):
+            """Row: sum c * dCD[i, j] (the free nodes; the held ones are 0) = target."""
+            r, _ = lin(entries)
+            rows.append(r * w)
+            rhs.append(target * w)
+
         for m, cd_fig in fig:
             # both models: the reduced (default) and the complete build-up (CL* and stabilizer drag differ a little)
             for model in ("reduced", "complete"):
-                tr = trim_stab(ac, Options(model, dcd=dcd), speed_at(m, 40000.0), h40)
-                extra = tr["cd"] - ac.t["cd_mach"](tr["cl_star"], m) - dcd(tr["cl_star"], m)  # stabilizer drag
-                add(grid.weights(tr["cl_star"], m), cd_fig - extra, w_fig / math.sqrt(2.0))
+                tr = Model(model, dcd=dcd).trim_stab(speed_at(m, h40), h40)
+                # the model's CD at this trim without the correction: CD_Mach(CL*, M) (+ stabilizer drag)
+                cd_off = uncorrected[model].quantities(tr["x"], tr["u"])["cd"]
+                if model == "reduced" and abs(cd_off - base(tr["cl_star"], tr["mach"])) > 1e-12:
+                    raise RuntimeError(f"the fit's bilinear weights do not reproduce the model's CD at M {m}")
+                if abs(tr["cd"] - cd_off - dcd(tr["cl_star"], tr["mach"])) > 1e-12:
+                    raise RuntimeError(f"the fit's bilinear weights do not reproduce the model's dCD at M {m}")
+                add_correction(grid.weights(tr["cl_star"], m), cd_fig - cd_off, w_fig / math.sqrt(2.0))
         for alt, m, cda in slope_pts:
-            tr = trim_or_none(ac, opt, speed_at(m, ALT_FT[alt]), ALT_FT[alt] * FT)
+            tr = reduced.trim_or_none(speed_at(m, ALT_FT[alt] * FT), ALT_FT[alt] * FT)
             if tr is None:
                 continue
             add(grid.row_slope_weights(tr["cl_star"], m), cda / interp_curve(der[("cl_alpha", alt)], m), w_slope)
@@ -550,14 +489,13 @@ def fit_drag(fig, der, log):
 
 def drag_report(fig, der, dcd):
     """Trimmed CD at 40 kft against Fig. IX-6, both models, corrections off and on; polar slopes."""
-    ac = Aircraft(W_FIT_LB)
     h40 = 40000.0 * FT
     out = {}
     for model in ("reduced", "complete"):
         rows = []
         for m, cd_fig in fig:
-            before = trim_stab(ac, Options(model), speed_at(m, 40000.0), h40)
-            after = trim_stab(ac, Options(model, dcd=dcd), speed_at(m, 40000.0), h40)
+            before = Model(model).trim_stab(speed_at(m, h40), h40)
+            after = Model(model, dcd=dcd).trim_stab(speed_at(m, h40), h40)
             rows.append(dict(mach=m, cd_fig_ix6=cd_fig, cl_star=round(after["cl_star"], 4),
                              alpha_deg=round(after["alpha"] / DEG, 3),
                              cd_before=round(before["cd"], 5), cd_after=round(after["cd"], 5)))
@@ -574,13 +512,11 @@ def drag_report(fig, der, dcd):
             target = cda / interp_curve(der[("cl_alpha", alt)], m)
             vals = {}
             for tag, d in (("before", None), ("after", dcd)):
-                opt = Options("reduced", dcd=d)
-                tr = trim_or_none(ac, opt, speed_at(m, ALT_FT[alt]), ALT_FT[alt] * FT)
+                model = Model("reduced", dcd=d)
+                tr = model.trim_or_none(speed_at(m, ALT_FT[alt] * FT), ALT_FT[alt] * FT)
                 if tr is None:
                     break
-                e = 1e-3
-                f = lambda cl: ac.t["cd_mach"](cl, m) + (d(cl, m) if d is not None else 0.0)
-                vals[tag] = (f(tr["cl_star"] + e) - f(tr["cl_star"] - e)) / (2 * e)
+                vals[tag] = model.polar_slope(tr)
                 vals["cl_star"] = tr["cl_star"]
             if tr is None:
                 continue
@@ -595,8 +531,8 @@ def drag_report(fig, der, dcd):
         if r["config"] != "clean":
             continue
         m, hft = float(r["mach"]), float(r["h_ft"])
-        b = trim_stab(ac, Options("reduced"), speed_at(m, hft), hft * FT)
-        a = trim_stab(ac, Options("reduced", dcd=dcd), speed_at(m, hft), hft * FT)
+        b = Model("reduced").trim_stab(speed_at(m, hft * FT), hft * FT)
+        a = Model("reduced", dcd=dcd).trim_stab(speed_at(m, hft * FT), hft * FT)
         fcs.append(dict(fc=int(r["FC"]), h_ft=hft, mach=m, cl_star=round(a["cl_star"], 4),
                         cd_before=round(b["cd"], 5), cd_after=round(a["cd"], 5),
                         change=round(a["cd"] - b["cd"], 5)))
@@ -620,17 +556,17 @@ def dcm_table(knot_values, aw_ref):
 def fit_cm(der, dcd, log, aw_ref):
     """dCm_alpha(M) (per deg alpha_w), piecewise linear in Mach, fitted to the CR-2144 40K and 20K
     Cm_alpha points with M >= 0.75, on the COMPLETE model (the flexible build-up) at its trim."""
-    ac = Aircraft(W_FIT_LB)
+    uncorrected = Model("complete")
     pts = [(alt, m, v) for alt in ("40K", "20K") for m, v in der[("cm_alpha", alt)] if m >= 0.75]
     knots = np.zeros(len(CM_KNOTS) - 1)  # value at 0.75 is fixed at 0
     for it in range(6):
         tab, _ = dcm_table(np.concatenate([[0.0], knots]), aw_ref)
         rows, rhs = [], []
         for alt, m, target in pts:
-            tr = trim_or_none(ac, Options("complete", dcd=dcd, dcm=tab), speed_at(m, ALT_FT[alt]), ALT_FT[alt] * FT)
+            tr = Model("complete", dcd=dcd, dcm=tab).trim_or_none(speed_at(m, ALT_FT[alt] * FT), ALT_FT[alt] * FT)
             if tr is None:
                 continue
-            base = cm_alpha_at(ac, Options("complete"), tr)  # uncorrected slope at the corrected trim
+            base = uncorrected.cm_alpha(tr)  # uncorrected slope at the corrected trim
             # interpolation weights of the free knots at m (per deg of alpha_w -> per rad)
             row = np.array([np.interp(m, CM_KNOTS, e) for e in np.eye(len(CM_KNOTS))])[1:] / DEG
             rows.append(row)
@@ -656,7 +592,7 @@ def fit_cm(der, dcd, log, aw_ref):
 
 
 def cm_report(der, dcd, dcm):
-    ac = Aircraft(W_FIT_LB)
+    aw_off = aircraft(W_FIT_LB).params.alpha_w_offset_rad
     out = {}
     for model in ("complete", "reduced"):
         per_alt = {}
@@ -664,16 +600,14 @@ def cm_report(der, dcd, dcm):
             rows = []
             excluded = []
             for m, target in der[("cm_alpha", alt)]:
-                v, h = speed_at(m, ALT_FT[alt]), ALT_FT[alt] * FT
-                tb = trim_or_none(ac, Options(model), v, h)
-                ta = trim_or_none(ac, Options(model, dcd=dcd, dcm=dcm), v, h)
+                v, h = speed_at(m, ALT_FT[alt] * FT), ALT_FT[alt] * FT
+                off, on = Model(model), Model(model, dcd=dcd, dcm=dcm)
+                tb, ta = off.trim_or_none(v, h), on.trim_or_none(v, h)
                 if tb is None or ta is None:
                     excluded.append(m)
                     continue
-                b = cm_alpha_at(ac, Options(model), tb)
-                a = cm_alpha_at(ac, Options(model, dcd=dcd, dcm=dcm), ta)
-                # with the inertia-relief term dCm/dnz * dnz/dalpha (n_z = qS CL / W, CL_alpha from the model)
-                rows.append(dict(mach=m, cm_alpha_cr2144=target, alpha_w_trim_deg=round((ta["alpha"] + ac.aw_off) / DEG, 3),
+                b, a = off.cm_alpha(tb), on.cm_alpha(ta)
+                rows.append(dict(mach=m, cm_alpha_cr2144=target, alpha_w_trim_deg=round((ta["alpha"] + aw_off) / DEG, 3),
                                  before=round(b, 4), after=round(a, 4)))
             fitr = [r for r in rows if r["mach"] >= CM_KNOTS[0]]
             per_alt[alt] = dict(points=rows, not_trimmable_mach=excluded,
@@ -690,19 +624,18 @@ def cm_report(der, dcd, dcm):
 def trim_shift_report(dcd, dcm):
     """How much each correction changes trims: the paper point, the paper's envelope and CR-2144 FC3-10."""
     out = {}
-    ac = Aircraft()  # the default weight of aircraft.json
     combos = [("off", None, None), ("drag", dcd, None), ("cm", None, dcm), ("both", dcd, dcm)]
     # The paper's trim (reduced model, fixed alpha 2.29 deg, solving elevator, stabilizer, thrust).
     res = {}
     for name, d, c in combos:
-        r = trim_paper(ac, Options("reduced", dcd=d, dcm=c), 2.29 * DEG, 203.0, 7000.0)
+        r = Model("reduced", dcd=d, dcm=c, weight_lb=None).trim_paper(2.29, 203.0, 7000.0)
         res[name] = {k: (round(v, 1) if k == "thrust_n" else round(v, 5)) for k, v in r.items()}
     out["paper_point_reduced_fixed_alpha"] = res
     # Stabilizer trim (elevator 0) at the paper's speed and altitude, both models.
     for model in ("reduced", "complete"):
         res = {}
         for name, d, c in combos:
-            r = trim_stab(ac, Options(model, dcd=d, dcm=c), 203.0, 7000.0)
+            r = Model(model, dcd=d, dcm=c, weight_lb=None).trim_stab(203.0, 7000.0)
             res[name] = dict(alpha_deg=round(r["alpha"] / DEG, 4), stabilizer_deg=round(r["sigma"] / DEG, 4),
                              thrust_n=round(r["thrust_n"], 1), cd=round(r["cd"], 5), cl_star=round(r["cl_star"], 4))
         out[f"paper_point_stabilizer_trim_{model}"] = res
@@ -710,11 +643,11 @@ def trim_shift_report(dcd, dcm):
     env = []
     for h in (7000.0, 8500.0, 10000.0):
         for m in (0.55, 0.60, 0.65, 0.70):
-            v = m * isa(h)[3]
+            v = speed_at(m, h)
             row = dict(altitude_m=h, mach=m)
             for model in ("reduced", "complete"):
-                b_ = trim_stab(ac, Options(model), v, h)
-                a_ = trim_stab(ac, Options(model, dcd=dcd, dcm=dcm), v, h)
+                b_ = Model(model, weight_lb=None).trim_stab(v, h)
+                a_ = Model(model, dcd=dcd, dcm=dcm, weight_lb=None).trim_stab(v, h)
                 row[model] = dict(cl_star=round(b_["cl_star"], 3), cd=round(b_["cd"], 5),
                                   d_cd=round(a_["cd"] - b_["cd"], 5),
                                   d_thrust_pct=round(100 * (a_["thrust_n"] / b_["thrust_n"] - 1), 2),
@@ -722,7 +655,6 @@ def trim_shift_report(dcd, dcm):
                                   d_alpha_deg=round((a_["alpha"] - b_["alpha"]) / DEG, 4))
             env.append(row)
     out["paper_envelope_stabilizer_trim"] = env
-    acw = Aircraft(W_FIT_LB)
     fcs = []
     for r in read_csv_records(B747 / "cr2144" / "table_IX3_flight_conditions.csv"):
         if r["config"] != "clean":
@@ -730,8 +662,8 @@ def trim_shift_report(dcd, dcm):
         m, hft = float(r["mach"]), float(r["h_ft"])
         row = dict(fc=int(r["FC"]), h_ft=hft, mach=m, alpha_deg_cr2144=float(r["alpha_deg"]))
         for model in ("reduced", "complete"):
-            b_ = trim_stab(acw, Options(model), speed_at(m, hft), hft * FT)
-            a_ = trim_stab(acw, Options(model, dcd=dcd, dcm=dcm), speed_at(m, hft), hft * FT)
+            b_ = Model(model).trim_stab(speed_at(m, hft * FT), hft * FT)
+            a_ = Model(model, dcd=dcd, dcm=dcm).trim_stab(speed_at(m, hft * FT), hft * FT)
             row[model] = dict(alpha_deg=round(b_["alpha"] / DEG, 3), d_alpha_deg=round((a_["alpha"] - b_["alpha"]) / DEG, 3),
                               stabilizer_deg=round(b_["sigma"] / DEG, 3),
                               d_stabilizer_deg=round((a_["sigma"] - b_["sigma"]) / DEG, 3),
@@ -831,14 +763,16 @@ def main():
     args = ap.parse_args()
     log = (lambda s: None) if args.quiet else print
     fig, der = load_cr2144()
+    log(f"aerolpv {aerolpv.__version__} from {Path(aerolpv.__file__).parent}")
 
     log("Fitting dCD(CL_star, M) to Fig. IX-6 (40000 ft, 636636 lb)...")
     dcd = fit_drag(fig, der, log)
 
     # alpha_w_ref: the complete model's 40 kft stabilizer-trim alpha_w, averaged over M 0.85-0.90, rounded to 0.5 deg.
-    acw = Aircraft(W_FIT_LB)
-    aws = [(trim_stab(acw, Options("complete", dcd=dcd), speed_at(m, 40000.0), 40000.0 * FT)["alpha"] + acw.aw_off) / DEG
-           for m in (0.85, 0.88, 0.90)]
+    h40 = 40000.0 * FT
+    model = Model("complete", dcd=dcd)
+    aw_off = model.ac.params.alpha_w_offset_rad
+    aws = [(model.trim_stab(speed_at(m, h40), h40)["alpha"] + aw_off) / DEG for m in (0.85, 0.88, 0.90)]
     aw_ref = round(2 * float(np.mean(aws))) / 2
     log(f"alpha_w_ref = {aw_ref:.1f} deg (40 kft trim alpha_w at M 0.85/0.88/0.90: " + ", ".join(f"{a:.2f}" for a in aws) + ")")
 

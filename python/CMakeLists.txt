@@ -23,26 +23,28 @@ set_target_properties(aerolpv_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(aerolpv_python PRIVATE aerolpv::aerolpv aerolpv_studies)
-# Where the figure scripts of the source tree are (a fallback of aerolpv.control_study's figures).
-target_compile_definitions(aerolpv_python PRIVATE AEROLPV_SOURCE_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_compile_options(aerolpv_python PRIVATE ${AEROLPV_WARNINGS})
 # pybind11 (with its Eigen, NumPy and STL casters) is the heaviest header here.
 aerolpv_precompile(aerolpv_python <complex> <filesystem> <fstream> <functional> <map>
   <pybind11/pybind11.h> <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/stl.h>
   <pybind11/functional.h> <pybind11/complex.h>)
 
-# The pure-Python files, copied next to the module whenever they change.
-file(GLOB AEROLPV_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerolpv/*.py)
+# The pure-Python files (the package and its subpackages, e.g. aerolpv/plot/),
+# copied next to the module whenever they change, their relative paths kept.
+file(GLOB_RECURSE AEROLPV_PY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/aerolpv/*.py)
 set(AEROLPV_PY_COPIES)
-foreach(f ${AEROLPV_PY_FILES})
-  get_filename_component(name ${f} NAME)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/aerolpv/${name})
+foreach(rel ${AEROLPV_PY_FILES})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${rel})
   add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${out}
-    DEPENDS ${f}
-    COMMENT "aerolpv python: ${name}")
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${rel} ${out}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${rel}
+    COMMENT "aerolpv python: ${rel}")
   list(APPEND AEROLPV_PY_COPIES ${out})
 endforeach()
+# The single module aerolpv/plot.py became the package aerolpv/plot/ (issue 11):
+# drop an old build tree's copy.
+file(REMOVE ${CMAKE_CURRENT_BINARY_DIR}/aerolpv/plot.py)
 add_custom_target(aerolpv_python_files ALL DEPENDS ${AEROLPV_PY_COPIES})
 add_dependencies(aerolpv_python aerolpv_python_files)
 
@@ -55,8 +57,11 @@ set(AEROLPV_PYTHON_INSTALL_DIR "${AEROLPV_DEFAULT_PYTHON_DIR}" CACHE PATH
 function(aerolpv_install_python_package destination component)
   install(TARGETS aerolpv_python
     LIBRARY DESTINATION ${destination}/aerolpv COMPONENT ${component} EXCLUDE_FROM_ALL)
-  install(FILES ${AEROLPV_PY_FILES}
-    DESTINATION ${destination}/aerolpv COMPONENT ${component} EXCLUDE_FROM_ALL)
+  foreach(rel ${AEROLPV_PY_FILES})  # aerolpv/x.py, aerolpv/plot/y.py, ...
+    get_filename_component(subdir ${rel} DIRECTORY)
+    install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/${rel}
+      DESTINATION ${destination}/${subdir} COMPONENT ${component} EXCLUDE_FROM_ALL)
+  endforeach()
 endfunction()
 aerolpv_install_python_package(${AEROLPV_PYTHON_INSTALL_DIR} python)
 # The .deb's copy (component deb-python, cmake/AerolpvPackaging.cmake): the

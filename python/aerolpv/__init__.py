@@ -160,32 +160,26 @@ def control_study(out=None, scenarios=(), speed_grid_m_s=(), altitude_grid_m=(),
     nonlinear model. Returns the ``results.json`` content as a dict (plus
     ``"timing"``). With ``out``, also writes the report directory (report.md,
     report.html, results.json, timing.json, data/); ``figures=True`` draws the
-    figures with ``scripts/plot_control_study.py`` first.
+    figures first with :mod:`aerolpv.plot.control_study` (in this process; a
+    figure that fails is reported as a warning and the report says the figures
+    were not drawn).
 
     ``scenarios``: names to fly (default all); ``speed_grid_m_s`` /
     ``altitude_grid_m``: another design grid (default 170-260 m/s x
     5,000-11,000 m). Unknown names or bad grids raise :class:`InputError`.
     """
-    import subprocess
-    import sys
     results, handle = _core._control_study(str(out) if out else "", list(scenarios), list(speed_grid_m_s),
                                            list(altitude_grid_m), bool(sensor_noise), str(data_dir))
     if out:
         drawn = False
         if figures:
-            script = _find_control_plot_script()
-            drawn = subprocess.run([sys.executable, script, str(out)]).returncode == 0
+            import warnings
+
+            from .plot import control_study as _figures
+            try:
+                _figures.draw_all(str(out))
+                drawn = True
+            except Exception as e:  # noqa: BLE001 - the report says so; the study's numbers stand
+                warnings.warn(f"aerolpv.control_study: figures not drawn: {type(e).__name__}: {e}", stacklevel=2)
         handle.write(str(out), drawn)
     return results
-
-
-def _find_control_plot_script():
-    name = "plot_control_study.py"
-    here = _Path(__file__).resolve().parent
-    candidates = [_os.environ.get("AEROLPV_SCRIPT_DIR", ""),
-                  str(here.parents[3] / "share" / "aerolpv" / "scripts") if len(here.parents) > 3 else "",
-                  "/usr/share/aerolpv/scripts", _core._source_script_dir]
-    for c in candidates:
-        if c and (_Path(c) / name).is_file():
-            return str(_Path(c) / name)
-    raise OutputError(f"{name} not found (tried {', '.join(c for c in candidates if c)})")

@@ -12,7 +12,6 @@
 namespace aerolpv::python {
 
 void bind_control_study(py::module_& m) {
-  m.attr("_source_script_dir") = std::string(AEROLPV_SOURCE_SCRIPT_DIR);
   m.def(
       "_control_study",
       [](const std::string& out, const std::vector<std::string>& scenarios, const std::vector<double>& speed_grid_m_s,

@@ -1,16 +1,16 @@
-"""scripts/make_report.py: one process draws a report's figures (in parallel
-by forked workers) from results.json and the CSVs, waits for 'go' when asked,
-and reports a figure it cannot draw instead of failing."""
+"""`python3 -m aerolpv.plot report DIR` (aerolpv.plot.report, what `aerolpv
+reproduce` runs): one process draws a report's figures (in parallel by forked
+workers) from results.json and the CSVs, waits for 'go' when asked, and
+reports a figure it cannot draw instead of failing."""
 import csv
 import json
-import os
+import struct
 import subprocess
 import sys
 
 import matplotlib.image
 import numpy as np
 
-SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "make_report.py")
 COLUMNS = ["time_s", "alpha_deg", "q_deg_s", "speed_m_s", "theta_deg", "altitude_m"]
 
 
@@ -54,13 +54,20 @@ def make_out_dir(tmp_path):
 
 
 def run(out_dir, *args, stdin=None):
-    return subprocess.run([sys.executable, SCRIPT, str(out_dir), *args], input=stdin, capture_output=True,
-                          timeout=300)
+    return subprocess.run([sys.executable, "-m", "aerolpv.plot", "report", str(out_dir), *args], input=stdin,
+                          capture_output=True, timeout=300)
 
 
 def manifest(out_dir):
     with open(out_dir / "figures" / "figures.json") as f:
         return json.load(f)["figures"]
+
+
+def png_size(path):
+    """(width, height) of a PNG, from its IHDR chunk."""
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    return struct.unpack(">II", data[16:24])
 
 
 def test_draws_in_parallel_what_it_draws_serially(tmp_path):
@@ -79,6 +86,11 @@ def test_draws_in_parallel_what_it_draws_serially(tmp_path):
         b = matplotlib.image.imread(parallel / "figures" / f"{name}.png")
         assert a.shape == b.shape and np.array_equal(a, b), name
     assert not (parallel / "figures" / "fig4.png").exists()
+    # The paper's panels at 8 x 10 in and 110 dpi; the trim map at 10 x 6.5 in and 150 dpi.
+    assert png_size(parallel / "figures" / "fig1.png") == (880, 1100)
+    assert png_size(parallel / "figures" / "fig2.png") == (1500, 975)
+    with open(parallel / "figures" / "figures.json") as f:
+        assert json.load(f)["backend"].startswith("aerolpv.plot.time_responses; matplotlib ")
     assert not [p for p in (parallel / "figures").iterdir() if ".tmp" in p.name]
 
 

@@ -118,9 +118,6 @@ set_target_properties(aerolpv_cli PROPERTIES OUTPUT_NAME aerolpv)
 target_link_libraries(aerolpv_cli PRIVATE aerolpv aerolpv_studies CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_options(aerolpv_cli PRIVATE ${AEROLPV_WARNINGS})
 aerolpv_precompile(aerolpv_cli <iostream> <filesystem> <CLI/CLI.hpp>)
-target_compile_definitions(aerolpv_cli PRIVATE
-  AEROLPV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROLPV_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aerolpv/scripts")
 
 # Install rules and the CMake package (find_package(aerolpv)).
 include(cmake/AerolpvInstall.cmake)

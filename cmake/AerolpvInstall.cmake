@@ -10,7 +10,10 @@
 #   include/aerolpv/...                      headers, with the generated version.h
 #   lib/cmake/aerolpv/                       aerolpvConfig.cmake, ...Version.cmake, ...Targets.cmake
 #   share/aerolpv/data/                      the built-in aircraft data
-#   share/aerolpv/scripts/                   the plotting scripts the CLI starts
+#
+# The figures the CLI draws (trim-map --plot, reproduce, control-study) come
+# from the Python package, `python3 -m aerolpv.plot` (python/CMakeLists.txt:
+# component python, or the .deb's deb-python); nothing else is installed for them.
 #
 # The library stays static: the CLI and the Python module embed it, so neither
 # needs an rpath, an ldconfig run or a shared-library ABI (SONAME) policy, and
@@ -27,12 +30,6 @@ install(TARGETS aerolpv EXPORT aerolpvTargets ARCHIVE DESTINATION ${CMAKE_INSTAL
 install(TARGETS aerolpv_cli)
 install(DIRECTORY include/ ${PROJECT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${AEROLPV_DATA_INSTALL_DIR})
-# The plotting scripts: those the CLI starts (trim-map --plot, reproduce;
-# found next to the installed binary first, cli_common.cc find_script) and
-# the ones for CSVs the CLI writes.
-install(PROGRAMS scripts/plot_trim_map.py scripts/make_report.py scripts/plot_states.py
-        scripts/plot_decomposition.py scripts/plot_control_study.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/aerolpv/scripts)
 
 install(EXPORT aerolpvTargets NAMESPACE aerolpv:: DESTINATION ${AEROLPV_CMAKE_INSTALL_DIR})
 configure_package_config_file(cmake/aerolpvConfig.cmake.in

@@ -5,9 +5,10 @@
 #   apt install ./build/package/aerolpv_<version>_<arch>.deb
 #
 # One package, aerolpv_<version>_<arch>.deb, installed under /usr: the CLI,
-# the static library with its headers and CMake package, the built-in data,
-# the plotting scripts (component Unspecified) and the Python package in
-# /usr/lib/python3/dist-packages (component deb-python). Depends comes from
+# the static library with its headers and CMake package, the built-in data
+# (component Unspecified) and the Python package in
+# /usr/lib/python3/dist-packages (component deb-python), whose aerolpv.plot
+# draws the CLI's figures (`python3 -m aerolpv.plot`). Depends comes from
 # dpkg-shlibdeps on the binary and the Python module, plus the Python modules
 # they import; Recommends lists what building against the library needs.
 # Checked by tests/packaging/test_deb.py (docs/installing.md).
@@ -21,7 +22,7 @@ set(CPACK_PACKAGE_DESCRIPTION
     "aerolpv reproduces the B747-100/200 longitudinal model and its Jacobian, State Transformation and Function
 Substitution quasi-LPV models of Marcos & Balas (2001): trim, exact linearisation, simulation and export
 to MATLAB/Octave (.mat), JSON and CSV. Contains the aerolpv command, the C++ library with headers and CMake
-package (find_package(aerolpv)), the built-in aircraft data, the plotting scripts and the Python package.")
+package (find_package(aerolpv)), the built-in aircraft data and the Python package (with the plotting of aerolpv.plot).")
 set(CPACK_PACKAGE_CONTACT "aerolpv developers <aerolpv@localhost>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
@@ -36,7 +37,7 @@ endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# python3-matplotlib: the plotting scripts and aerolpv.plot (reproduce draws its figures with them).
+# python3-matplotlib: aerolpv.plot (the CLI's reproduce, trim-map --plot and control-study draw their figures with it).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-matplotlib")
 if(AEROLPV_DEB_PYTHON_DEPENDS)
   string(PREPEND CPACK_DEBIAN_PACKAGE_DEPENDS "${AEROLPV_DEB_PYTHON_DEPENDS}, ")

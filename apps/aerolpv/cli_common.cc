@@ -6,6 +6,9 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <iterator>
+#include <string_view>
 #include <filesystem>
 #include <iostream>
 
@@ -194,20 +197,51 @@ int run_program(const std::vector<std::string>& argv) {
   return wait_for_exit(pid);
 }
 
-std::string find_script(const std::string& name) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> tried;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "aerolpv" / "scripts" / name);
-  tried.push_back(fs::path(AEROLPV_INSTALL_SCRIPT_DIR) / name);
-  tried.push_back(fs::path(AEROLPV_SOURCE_DIR) / "scripts" / name);
-  for (const fs::path& p : tried) {
-    if (fs::is_regular_file(p, ec)) return p.string();
-  }
-  std::string list;
-  for (const fs::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
-  throw OutputError(fmt::format("the plotting script {} was not found (tried {})", name, list));
+namespace {
+// plot_command's environment, set up once: the build tree's package first in
+// PYTHONPATH, one BLAS thread per drawing process.
+void prepare_plot_environment() {
+  static const bool done = [] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec && fs::is_directory(exe.parent_path() / "python" / "aerolpv", ec)) {
+      const std::string dir = (exe.parent_path() / "python").string();
+      const char* old = std::getenv("PYTHONPATH");
+      const std::string current = old == nullptr ? std::string() : std::string(old);
+      if (current != dir && current.rfind(dir + ":", 0) != 0) {
+        ::setenv("PYTHONPATH", (current.empty() ? dir : dir + ":" + current).c_str(), 1);
+      }
+    }
+    ::setenv("OPENBLAS_NUM_THREADS", "1", 0);
+    return true;
+  }();
+  (void)done;
+}
+}  // namespace
+
+std::vector<std::string> plot_command(const std::string& python, std::string_view subcommand,
+                                      std::vector<std::string> args) {
+  prepare_plot_environment();
+  std::vector<std::string> cmd = {python, "-m", "aerolpv.plot", std::string(subcommand)};
+  cmd.insert(cmd.end(), std::make_move_iterator(args.begin()), std::make_move_iterator(args.end()));
+  return cmd;
+}
+
+void require_plot_package(const std::string& python) {
+  prepare_plot_environment();
+  // find_spec("aerolpv") locates the package without running its __init__
+  // (which loads the compiled module and numpy); plot/__main__.py must be in it.
+  static const char* const kProbe =
+      "import importlib.util, os, sys\n"
+      "s = importlib.util.find_spec('aerolpv')\n"
+      "sys.exit(0 if s and any(os.path.isfile(os.path.join(d, 'plot', '__main__.py'))\n"
+      "                        for d in (s.submodule_search_locations or ())) else 1)\n";
+  if (run_program({python, "-c", kProbe}) == 0) return;
+  const char* path = std::getenv("PYTHONPATH");
+  throw OutputError(fmt::format("the Python package aerolpv.plot was not found by {} (PYTHONPATH={}; install it with "
+                                "`cmake --install BUILD --component python`, or the .deb)",
+                                python, path == nullptr ? "" : path));
 }
 
 std::filesystem::path prepare_report_dir(const std::string& out, const std::string& probe_file) {

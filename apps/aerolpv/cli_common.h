@@ -8,6 +8,7 @@
 #include <memory>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -103,11 +104,22 @@ void install_interrupt_handler();
 /// N ended it, 127 if it could not be started.
 int run_program(const std::vector<std::string>& argv);
 
-/// The path of the plotting script `name` (e.g. "plot_trim_map.py"): in
-/// <binary>/../share/aerolpv/scripts (an installed or relocated aerolpv),
-/// the configured install prefix, or the source tree of this build.
-/// @throws OutputError listing the places tried if it is in none.
-std::string find_script(const std::string& name);
+/// The command that runs a subcommand of the Python plotting package
+/// (python/aerolpv/plot, `python3 -m aerolpv.plot SUBCOMMAND ARGS...`):
+/// {python, "-m", "aerolpv.plot", subcommand, args...}, run without a shell.
+/// It also prepares this process's environment, which the programs it starts
+/// inherit: when <directory of this binary>/python/aerolpv exists (the build
+/// tree), that python/ directory is put first in PYTHONPATH, so the child
+/// imports this build's package; OPENBLAS_NUM_THREADS is set to 1 unless set
+/// (the report's forked drawing workers). An installed aerolpv relies on the
+/// installed package (`cmake --install --component python`, or the .deb).
+std::vector<std::string> plot_command(const std::string& python, std::string_view subcommand,
+                                      std::vector<std::string> args);
+
+/// Checks, without importing it, that `python` finds the package aerolpv.plot
+/// in the environment plot_command() prepared (a quick importlib.util.find_spec
+/// in a child process). @throws OutputError naming the interpreter and PYTHONPATH.
+void require_plot_package(const std::string& python);
 
 /// The output directory of a report command (`--out`): created if needed and
 /// checked writable (a probe of `dir/probe_file`), before any work is done.

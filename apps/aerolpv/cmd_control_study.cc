@@ -2,11 +2,11 @@
 /// aerolpv control-study: the 747 LPV flight-path and airspeed control study
 /// (studies/b747_lpv_control/study.h) into one directory: report.md,
 /// report.html, results.json (deterministic), timing.json, data/*.csv and
-/// figures/*.png (scripts/plot_control_study.py, matplotlib).
+/// figures/*.png (`python3 -m aerolpv.plot control-study DIR`, matplotlib).
 ///
 /// Path: load aircraft and <data_dir>/paper/* -> run_control_study (design
 /// model, four syntheses, nodal checks, nonlinear runs, claims) ->
-/// write_control_study_data -> /usr/bin/python3 plot_control_study.py DIR ->
+/// write_control_study_data -> /usr/bin/python3 -m aerolpv.plot control-study DIR ->
 /// write_control_study (report with the figures that were drawn).
 ///
 /// Exit code 0 when the report was written, whatever the claims' verdicts;
@@ -76,12 +76,13 @@ Command register_control_study(CLI::App& app) {
     double plot_s = 0.0;
     if (!args->no_figures) {
       try {
-        const std::string script = find_script("plot_control_study.py");
+        const std::vector<std::string> cmd = plot_command(args->python, "control-study", {dir.string()});
+        require_plot_package(args->python);
         const auto t0 = std::chrono::steady_clock::now();
-        const int rc = run_program({args->python, script, dir.string()});
+        const int rc = run_program(cmd);
         plot_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         drawn = rc == 0;
-        if (rc != 0) std::cerr << "aerolpv: warning: the figure script failed (exit status " << rc << ")" << std::endl;
+        if (rc != 0) std::cerr << "aerolpv: warning: the figure command failed (exit status " << rc << ")" << std::endl;
       } catch (const OutputError& e) {
         std::cerr << "aerolpv: warning: figures skipped: " << e.what() << std::endl;
       }

@@ -1,14 +1,14 @@
 /// @file
 /// aerolpv reproduce: the whole of Marcos & Balas (2001), Section 6, into one
 /// directory: results.json (every number), timing.json, data/*.csv,
-/// tables/*.{md,csv}, figures/*.png (scripts/make_report.py, matplotlib) and
+/// tables/*.{md,csv}, figures/*.png (python3 -m aerolpv.plot report, matplotlib) and
 /// report.md / report.html with our values beside the paper's and a verdict
 /// per claim. Every file is written atomically.
 ///
 /// Path: load aircraft and <data_dir>/paper/* -> analysis/reproduction
 /// (run_reproduction: trims, trim map, model builds, simulations, error
 /// indices, claims) -> analysis/reproduction_report (data, tables, JSON) ->
-/// /usr/bin/python3 scripts/make_report.py DIR (figures; started before the
+/// /usr/bin/python3 -m aerolpv.plot report DIR (figures; started before the
 /// reproduction, it imports matplotlib meanwhile and draws when the data files
 /// are written) -> report.
 ///
@@ -56,7 +56,7 @@ Command register_reproduce(CLI::App& app) {
     std::string paper_dir;
     bool no_figures = false;
     std::string python = "/usr/bin/python3";
-    std::string plot_script;  ///< empty: find_script("make_report.py")
+    std::string plot_script;  ///< empty: python -m aerolpv.plot report
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -96,7 +96,7 @@ Command register_reproduce(CLI::App& app) {
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the figures (no Python); the report says so");
   sub->add_option("--python", args->python, "Python interpreter for the figures")->capture_default_str();
   sub->add_option("--plot-script", args->plot_script,
-                  "The figure script (default: make_report.py in <prefix>/share/aerolpv/scripts or the source tree)");
+                  "A figure script, run as PYTHON SCRIPT DIR --wait-for-go (default: -m aerolpv.plot report)");
   sub->add_flag("--json", args->json, "Print a one-line JSON summary (statuses, verdicts, timing) at the end");
 
   auto run = [args]() {
@@ -125,26 +125,21 @@ Command register_reproduce(CLI::App& app) {
     // (it exits without drawing if the pipe closes first: interrupted, failed).
     ReportOptions ro;
     ro.command = "aerolpv reproduce --out " + args->out;
-    std::string plot_script = args->plot_script;
-    if (!args->no_figures && plot_script.empty()) {
+    // `python3 -m aerolpv.plot report DIR --wait-for-go` (or the --plot-script); no shell.
+    std::vector<std::string> cmd = plot_command(args->python, "report", {dir.string(), "--wait-for-go"});
+    if (!args->plot_script.empty()) {
+      cmd = {args->python, args->plot_script, dir.string(), "--wait-for-go"};
+    } else if (!args->no_figures) {
       try {
-        plot_script = find_script("make_report.py");
+        require_plot_package(args->python);
       } catch (const OutputError& e) {
+        cmd.clear();
         ro.figures_note = std::string("plotting skipped: ") + e.what();
         std::cerr << "aerolpv: warning: " << ro.figures_note << std::endl;
       }
     }
-    // The Python package of this build (if it was built), so that the figures
-    // share aerolpv.plot's code path; make_report.py falls back to its own panels.
-    // No shell: the paths are passed as they are.
-    std::vector<std::string> cmd = {args->python, plot_script, dir.string(), "--wait-for-go"};
-    if (const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-        !ec && std::filesystem::is_directory(exe.parent_path() / "python" / "aerolpv")) {
-      cmd.push_back("--python-path");
-      cmd.push_back((exe.parent_path() / "python").string());
-    }
     std::optional<StartedProgram> plotter;
-    if (!args->no_figures && !plot_script.empty()) plotter.emplace(cmd);
+    if (!args->no_figures && !cmd.empty()) plotter.emplace(cmd);
 
     std::cerr << "aerolpv: reproducing Marcos & Balas (2001) into " << dir.string() << " ..." << std::endl;
     const ReproductionResult result = run_reproduction(ac, aero, paper, o);

@@ -38,7 +38,7 @@ Command register_trim_map(CLI::App& app) {
   sub->add_option("--alpha", args->alpha, "Alpha range, deg, START:STOP:STEP")->capture_default_str();
   sub->add_option("--speed", args->speed, "Speed range, m/s, START:STOP:STEP")->capture_default_str();
   sub->add_option("--out", args->out, "CSV file to write (written atomically)")->required();
-  sub->add_option("--plot", args->plot, "Also draw the map(s) to this PNG (matplotlib)");
+  sub->add_option("--plot", args->plot, "Also draw the map to this PNG (python3 -m aerolpv.plot trim-map, matplotlib)");
   sub->add_option("--threads", args->threads, "OpenMP threads (0 = all cores)");
   sub->add_flag("--json", args->json, "Print a one-line JSON summary");
   sub->add_flag("!--no-progress", args->progress, "No progress bar");
@@ -66,10 +66,11 @@ Command register_trim_map(CLI::App& app) {
       };
     }
     check_writable(args->out);
-    std::string plot_script;
+    std::vector<std::string> plot_cmd;  // python3 -m aerolpv.plot trim-map CSV --out PNG
     if (!args->plot.empty()) {
       check_writable(args->plot);
-      plot_script = find_script("plot_trim_map.py");  // before the work, not after
+      plot_cmd = plot_command("/usr/bin/python3", "trim-map", {args->out, "--out", args->plot});
+      require_plot_package(plot_cmd[0]);  // before the work, not after
     }
     const auto ac = args->aircraft.load();
     const TrimMapResult map = compute_trim_map(*ac, args->aircraft.aero_options(), opt);
@@ -83,10 +84,9 @@ Command register_trim_map(CLI::App& app) {
     file.commit();
     if (!args->plot.empty()) {
       // No shell: the file names are passed as they are.
-      const std::vector<std::string> cmd = {"/usr/bin/python3", plot_script, args->out, "--out", args->plot};
-      if (const int rc = run_program(cmd); rc != 0) {
+      if (const int rc = run_program(plot_cmd); rc != 0) {
         throw OutputError(fmt::format("plotting '{}' failed (exit status {}; command: {})", args->plot, rc,
-                                      display_command(cmd)));
+                                      display_command(plot_cmd)));
       }
     }
     if (args->json) {

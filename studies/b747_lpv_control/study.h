@@ -10,7 +10,7 @@
 /// nodes and cell centres) -> closed_loop (each design through each scenario
 /// on the nonlinear model) -> claims -> report (report.md, report.html,
 /// results.json, timing.json, data/*.csv; figures by
-/// scripts/plot_control_study.py).
+/// `python3 -m aerolpv.plot control-study DIR`).
 #pragma once
 
 #include <filesystem>

@@ -63,9 +63,11 @@ def test_file_list(deb):
     for p in ("/usr/bin/aerolpv", "/usr/lib/libaerolpv.a", "/usr/include/aerolpv/version.h",
               "/usr/include/aerolpv/linear/modes.h", "/usr/lib/cmake/aerolpv/aerolpvConfig.cmake",
               "/usr/lib/cmake/aerolpv/aerolpvConfigVersion.cmake", "/usr/lib/cmake/aerolpv/aerolpvTargets.cmake",
-              "/usr/share/aerolpv/data/b747/aircraft.json", "/usr/share/aerolpv/scripts/make_report.py",
-              "/usr/share/aerolpv/scripts/plot_trim_map.py", f"/{PY}/__init__.py", f"/{PY}/plot.py"):
+              "/usr/share/aerolpv/data/b747/aircraft.json", f"/{PY}/__init__.py", f"/{PY}/plot/__init__.py",
+              f"/{PY}/plot/__main__.py", f"/{PY}/plot/_common.py", f"/{PY}/plot/report.py"):
         assert p in paths, p
+    # The figures come from aerolpv.plot (`python3 -m aerolpv.plot`); no plotting scripts are shipped.
+    assert not [p for p in paths if p.startswith("/usr/share/aerolpv/scripts/")]
     assert any(p.startswith(f"/{PY}/_core.") and p.endswith(".so") for p in paths), sorted(paths)
     assert all(p.startswith("/usr/") for p in paths), sorted(p for p in paths if not p.startswith("/usr/"))
 
@@ -110,7 +112,10 @@ def test_unpacked_python_package(root):
     assert version == VERSION and path.startswith(str(root / PY)) and acceptable is True
 
 
-def test_unpacked_plotting_script_starts(root):
-    script = root / "usr" / "share" / "aerolpv" / "scripts" / "plot_trim_map.py"
-    assert os.access(script, os.X_OK)
-    assert "usage" in run(["/usr/bin/python3", script, "--help"], env=clean_env(MPLBACKEND="Agg")).stdout.lower()
+def test_unpacked_cli_plots_with_the_unpacked_package(root, tmp_path):
+    # `trim-map --plot` runs `python3 -m aerolpv.plot trim-map`, which imports the package it finds.
+    env = clean_env(PYTHONPATH=str(root / PY.rsplit("/", 1)[0]), MPLBACKEND="Agg")
+    assert "trim-map" in run(["/usr/bin/python3", "-m", "aerolpv.plot", "--help"], env=env, cwd=tmp_path).stdout
+    run([root / "usr" / "bin" / "aerolpv", "trim-map", "--alpha", "2:3:1", "--speed", "200:210:10",
+         "--altitude", "7000", "--out", "map.csv", "--plot", "map.png", "--no-progress"], env=env, cwd=tmp_path)
+    assert (tmp_path / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

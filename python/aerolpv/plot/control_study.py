@@ -1,49 +1,38 @@
-#!/usr/bin/env python3
-"""Figures of `aerolpv control-study DIR`: reads DIR/data/*.csv and writes
-DIR/figures/{envelope,nodal_margins,climb,descent,regulation}.png.
+"""The figures of ``aerolpv control-study DIR`` (and ``aerolpv.control_study(...,
+figures=True)``): reads DIR/data/*.csv and writes
+DIR/figures/{envelope,nodal_margins,climb,descent,regulation}.png."""
 
-Called by the CLI after the data files are written; runnable by hand:
-    /usr/bin/python3 scripts/plot_control_study.py DIR
-"""
-import csv
+from __future__ import annotations
+
 import os
-import sys
 
-import matplotlib
+from ._common import new_figure, read_csv_columns, save_figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-DESIGNS = ["lti", "pointwise", "lpv_unbounded", "lpv_bounded"]
+DESIGNS = ("lti", "pointwise", "lpv_unbounded", "lpv_bounded")
 LABELS = {"lti": "LTI (paper point)", "pointwise": "pointwise, interpolated",
           "lpv_unbounded": "LPV rate-unbounded", "lpv_bounded": "LPV rate-bounded"}
 STYLE = {"lti": dict(color="tab:gray", ls="--"), "pointwise": dict(color="tab:orange", ls="-."),
          "lpv_unbounded": dict(color="tab:blue", ls="-"), "lpv_bounded": dict(color="tab:green", ls=":")}
+#: The figure files, in the order draw_all writes them.
+FILES = ("envelope.png", "nodal_margins.png", "climb.png", "descent.png", "regulation.png")
 
 
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    cols = {}
-    for r in rows:
-        for k, v in r.items():
-            try:
-                val = float(v) if v not in ("", None) else float("nan")
-            except ValueError:
-                val = v
-            cols.setdefault(k, []).append(val)
-    return cols
+def _data(d, name):
+    return read_csv_columns(os.path.join(d, "data", name))
 
 
-def run(d, scenario, design):
+def _run(d, scenario, design):
+    """The columns of DIR/data/run_<scenario>_<design>.csv, None if not flown."""
     p = os.path.join(d, "data", f"run_{scenario}_{design}.csv")
-    return read(p) if os.path.exists(p) else None
+    return read_csv_columns(p) if os.path.exists(p) else None
 
 
 def envelope(d, out):
-    reg = read(os.path.join(d, "data", "trim_region.csv"))
-    grid = read(os.path.join(d, "data", "grid.csv"))
-    fig, ax = plt.subplots(figsize=(7, 5))
+    """The level-trim region, the design grid and the flown paths in (V, h)."""
+    reg = _data(d, "trim_region.csv")
+    grid = _data(d, "grid.csv")
+    fig = new_figure((7, 5), layout=None)
+    ax = fig.subplots()
     ok = [i for i, a in enumerate(reg["acceptable"]) if a > 0.5]
     bad = [i for i, a in enumerate(reg["acceptable"]) if a <= 0.5]
     ax.scatter([reg["speed_m_s"][i] for i in ok], [reg["altitude_m"][i] for i in ok], s=6, c="#cde6c5",
@@ -56,7 +45,7 @@ def envelope(d, out):
     ax.plot([grid["speed_m_s"][i] for i in ina], [grid["altitude_m"][i] for i in ina], "kx", label="masked node")
     for sc in ("climb", "descent", "leave_grid"):
         for des in ("lti", "lpv_bounded"):
-            r = run(d, sc, des)
+            r = _run(d, sc, des)
             if r:
                 ax.plot(r["speed_m_s"], r["altitude_m"], lw=1.2, **STYLE[des],
                         label=f"{sc}, {LABELS[des]}" if sc == "climb" else None)
@@ -64,14 +53,15 @@ def envelope(d, out):
     ax.set_ylabel("altitude h (m)")
     ax.legend(fontsize=7, loc="lower right")
     ax.set_title("Level-trim region (elevator 0), design grid and flown paths")
-    fig.savefig(os.path.join(out, "envelope.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, os.path.join(out, "envelope.png"), 110)
 
 
 def nodal(d, out):
-    n = read(os.path.join(d, "data", "nodes.csv"))
+    """Per design: the nodal H-infinity norm and the elevator-loop phase margin."""
+    n = _data(d, "nodes.csv")
     names = n["design"]
-    fig, axes = plt.subplots(2, 4, figsize=(13, 6), sharex=True, sharey=True)
+    fig = new_figure((13, 6), layout=None)
+    axes = fig.subplots(2, 4, sharex=True, sharey=True)
     for j, des in enumerate(DESIGNS):
         idx = [i for i, nm in enumerate(names) if nm == des]
         for row, (key, title, vmax) in enumerate((("hinf_norm", "nodal H-inf norm", 6.0),
@@ -89,15 +79,16 @@ def nodal(d, out):
                 ax.set_ylabel("h (m)")
         fig.colorbar(sc, ax=axes[1][3], fraction=0.05)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "nodal_margins.png"), dpi=100)
-    plt.close(fig)
+    save_figure(fig, os.path.join(out, "nodal_margins.png"), 100)
 
 
 def manoeuvre(d, out, scenario, name):
-    fig, axes = plt.subplots(5, 1, figsize=(8, 10), sharex=True)
+    """gamma, V, h, elevator and thrust of every design flying ``scenario``."""
+    fig = new_figure((8, 10), layout=None)
+    axes = fig.subplots(5, 1, sharex=True)
     first = True
     for des in DESIGNS:
-        r = run(d, scenario, des)
+        r = _run(d, scenario, des)
         if not r:
             continue
         t = r["t_s"]
@@ -117,15 +108,16 @@ def manoeuvre(d, out, scenario, name):
     axes[-1].set_xlabel("t (s)")
     axes[0].set_title(scenario)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, name), dpi=100)
-    plt.close(fig)
+    save_figure(fig, os.path.join(out, name), 100)
 
 
 def regulation(d, out):
-    fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
+    """gamma and V of every design in the three regulation scenarios."""
+    fig = new_figure((10, 8), layout=None)
+    axes = fig.subplots(3, 2, sharex=True)
     for k, sc in enumerate(("regulation_1", "regulation_2", "regulation_3")):
         for des in DESIGNS:
-            r = run(d, sc, des)
+            r = _run(d, sc, des)
             if not r:
                 continue
             axes[k][0].plot(r["t_s"], r["gamma_deg"], lw=1, **STYLE[des], label=LABELS[des])
@@ -136,15 +128,11 @@ def regulation(d, out):
     axes[2][0].set_xlabel("t (s)")
     axes[2][1].set_xlabel("t (s)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "regulation.png"), dpi=100)
-    plt.close(fig)
+    save_figure(fig, os.path.join(out, "regulation.png"), 100)
 
 
-def main():
-    if len(sys.argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    d = sys.argv[1]
+def draw_all(d):
+    """Writes every figure of the study directory ``d`` into ``d``/figures/."""
     out = os.path.join(d, "figures")
     os.makedirs(out, exist_ok=True)
     envelope(d, out)
@@ -152,8 +140,3 @@ def main():
     manoeuvre(d, out, "climb", "climb.png")
     manoeuvre(d, out, "descent", "descent.png")
     regulation(d, out)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -9,22 +9,23 @@
 
 namespace aerolpv {
 
-nlohmann::json state_display_json(const StateVectord& x) {
+namespace {
+
+/// `{name: value * from_si}` for each entry of `table`.
+template <int N>
+nlohmann::json shown(const Eigen::Matrix<double, N, 1>& v, const std::array<DisplayQuantity, N>& table) {
   nlohmann::json j = nlohmann::json::object();
-  for (int i = 0; i < kNumStates; ++i) {
-    const DisplayQuantity& d = kStateDisplay[static_cast<size_t>(i)];
-    j[std::string(d.name)] = json_number(x(i) * d.from_si);
+  for (int i = 0; i < N; ++i) {
+    const DisplayQuantity& d = table[static_cast<size_t>(i)];
+    j[std::string(d.name)] = json_number(v(i) * d.from_si);
   }
   return j;
 }
 
-nlohmann::json input_display_json(const InputVectord& u) {
-  nlohmann::json j = nlohmann::json::object();
-  for (int i = 0; i < kNumInputs; ++i) {
-    const DisplayQuantity& d = kInputDisplay[static_cast<size_t>(i)];
-    j[std::string(d.name)] = json_number(u(i) * d.from_si);
-  }
-  return j;
-}
+}  // namespace
+
+nlohmann::json state_display_json(const StateVectord& x) { return shown<kNumStates>(x, kStateDisplay); }
+
+nlohmann::json input_display_json(const InputVectord& u) { return shown<kNumInputs>(u, kInputDisplay); }
 
 }  // namespace aerolpv

@@ -1,4 +1,7 @@
-#include "started_program.h"
+/// @file
+/// Starting a program with a pipe to its standard input (io/started_program.h).
+
+#include "aerolpv/io/started_program.h"
 
 #include <fcntl.h>
 #include <pthread.h>
@@ -12,7 +15,7 @@
 
 extern char** environ;
 
-namespace aerolpv::cli {
+namespace aerolpv {
 
 std::vector<char*> spawn_argv(const std::vector<std::string>& argv) {
   std::vector<char*> args;
@@ -30,6 +33,17 @@ int wait_for_exit(pid_t pid) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 127;
+}
+
+std::string shell_quoted(const std::vector<std::string>& argv) {
+  std::string out;
+  for (const std::string& a : argv) {
+    if (!out.empty()) out += ' ';
+    out += '\'';
+    for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
 }
 
 StartedProgram::StartedProgram(const std::vector<std::string>& argv) {
@@ -97,4 +111,4 @@ int StartedProgram::wait() {
   return status_;
 }
 
-}  // namespace aerolpv::cli
+}  // namespace aerolpv

@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
-#include "aerolpv/analysis/paper_data.h"
 #include "b747_lpv_control/study.h"
+#include "marcos_balas_2001/paper_data.h"
 
 namespace {
 

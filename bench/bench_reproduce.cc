@@ -1,5 +1,5 @@
 /// @file
-/// Benchmarks of the paper's reproduction (analysis/reproduction.h): the whole
+/// Benchmarks of the paper's reproduction (studies/marcos_balas_2001/reproduction.h): the whole
 /// of Section 6 (every simulation, the trim map and the three Function
 /// Substitution decompositions; no files, no plotting) on 1 and 2 threads, and
 /// its parts: the experiments without the Function Substitution models, one
@@ -12,8 +12,8 @@
 
 #include "aerolpv/aircraft/aircraft_loader.h"
 #include "aerolpv/analysis/model_comparison.h"
-#include "aerolpv/analysis/paper_data.h"
-#include "aerolpv/analysis/reproduction.h"
+#include "marcos_balas_2001/paper_data.h"
+#include "marcos_balas_2001/reproduction.h"
 #include "aerolpv/sim/signals.h"
 
 namespace aerolpv {

@@ -19,10 +19,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "aerolpv/analysis/paper_data.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/io/atomic_file.h"
 #include "b747_lpv_control/study.h"
+#include "marcos_balas_2001/paper_data.h"
 #include "cli_common.h"
 
 namespace aerolpv::cli {

@@ -18,8 +18,8 @@
 
 #include <vector>
 
-#include "aerolpv/analysis/paper_data.h"
 #include "b747_lpv_control/closed_loop.h"
+#include "marcos_balas_2001/paper_data.h"
 
 namespace aerolpv::studies::b747_control {
 

@@ -20,10 +20,10 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/analysis/error_index.h"
-#include "aerolpv/analysis/paper_data.h"
 #include "b747_lpv_control/closed_loop.h"
 #include "b747_lpv_control/designs.h"
 #include "b747_lpv_control/scenarios.h"
+#include "marcos_balas_2001/paper_data.h"
 
 namespace aerolpv::studies::b747_control {
 

@@ -14,13 +14,16 @@
 #include <gtest/gtest.h>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
-#include "aerolpv/analysis/paper_data.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/lpv/lpv_simulation.h"
 #include "b747_lpv_control/study.h"
+#include "marcos_balas_2001/paper_data.h"
 
 namespace aerolpv {
 namespace {
+// Its own namespace: the using-directive must not reach the files after this
+// one in a unity batch (tests/studies/reproduction_test.cc).
+namespace control_study_test {
 
 using namespace studies::b747_control;
 
@@ -221,5 +224,6 @@ TEST(ControlStudySmall, BadInputsAreInputErrors) {
   EXPECT_THROW(e.validate(aircraft()), InputError);
 }
 
+}  // namespace control_study_test
 }  // namespace
 }  // namespace aerolpv

@@ -1,50 +1,14 @@
 /// @file
-/// The whole of Marcos & Balas (2001), Section 6, run end to end: every
-/// figure's simulations, the trim map, Tables 3 and 4 and a verdict on each
-/// of the paper's claims, compared with the published numbers read from
-/// `<data_dir>/paper/` (analysis/paper_data.h). `aerolpv reproduce` calls
-/// run_reproduction() and writes the files (analysis/reproduction_report.h).
-///
-/// ## Experiments (ids)
-///
-/// | id       | what                                                                                        |
-/// |----------|---------------------------------------------------------------------------------------------|
-/// | `fig1`   | complete vs reduced aerodynamic model, Fig. 1's step (1.2 deg elevator at 15 s)              |
-/// | `fig2`   | the paper-mode trim map at 7000 m (alpha -2:12:0.1 deg x V 120:300:1 m/s)                    |
-/// | `fig3-8` | nonlinear vs State Transformation (3, 4), Jacobian (5, 6), Function Substitution (7, 8) for deflection 1 (odd) and the strong doublet (even) |
-/// | `table3` | J_1..J_5 and sum of the three quasi-LPV models for deflections 1-3                          |
-/// | `table4` | Function Substitution models built at the three Table 2 trim points, deflections 1-3        |
-///
-/// Every simulation starts from the paper-mode trim at the paper's trim point
-/// (2.29 deg, 203 m/s, 7000 m) with the inputs added to the trim controls,
-/// except Fig. 1: the complete aerodynamic model has no acceptable trim at
-/// alpha = 2.29 deg (the paper's mode fixes alpha), so, like the paper's
-/// "the difference in AoA is due to software constraints", each aero model is
-/// trimmed in the conventional mode at 203 m/s, 7000 m with the elevator
-/// fixed at 0 (alpha free) and the step is applied from its own trim.
-/// Table 4's models are built at their Table 2 points and simulated from the
-/// paper's trim point, as the paper did.
-///
-/// ## Failures are results
-///
-/// Each experiment, model build and simulation is caught on its own: a model
-/// that cannot be built, throws, or stops early (leaving the trim map with
-/// TrimFailurePolicy::kStop) is recorded with its status and message, its
-/// error index is computed over the span it covered (coverage < 1), and the
-/// rest still runs.
-///
-/// ## Determinism
-///
-/// Jobs run in parallel (OpenMP) but each writes only its own slot, every
-/// re-trimming model is built fresh for its run (no shared warm start), and
-/// the trim map is thread-count independent; so results_json() is
-/// byte-identical between runs. Wall times live only in timing_json().
+/// What run_reproduction() (marcos_balas_2001/reproduction.h) produces: the
+/// status of each experiment, each run and each model build, the figures'
+/// contents, Tables 3 and 4 beside the paper's, the nonlinear responses and a
+/// verdict per claim. Statuses and verdicts are enums with name tables
+/// (core/enum_names.h); their names are the text written to results.json and
+/// the report.
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,65 +17,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
-#include "aerolpv/analysis/error_index.h"
 #include "aerolpv/analysis/model_comparison.h"
-#include "aerolpv/analysis/paper_data.h"
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/qlpv/function_decomposition.h"
-#include "aerolpv/qlpv/model_factory.h"
-#include "aerolpv/qlpv/trim_failure_policy.h"
 #include "aerolpv/sim/simulator.h"
 #include "aerolpv/trim/trim.h"
 #include "aerolpv/trim/trim_map.h"
+#include "marcos_balas_2001/options.h"
+#include "marcos_balas_2001/paper_data.h"
 
 namespace aerolpv {
-
-/// The experiment ids in report order.
-inline constexpr std::array<std::string_view, 10> kExperimentIds = {
-    "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "table3", "table4"};
-
-/// Settings of run_reproduction(). The defaults are the paper's.
-struct ReproductionOptions {
-  /// Simulated time, s; 0 = the paper's (`duration_s` of the experiments file, 60 s).
-  double duration_s = 0.0;
-  /// Output samples per second: the time grid of every run and of the error
-  /// index quadrature (trapezoidal rule on the samples).
-  double output_rate_hz = 10.0;
-  /// Integrator and tolerances (duration_s and output_rate_hz are overridden by the fields above).
-  SimulationOptions sim;
-  /// What the re-trimming models (State Transformation, Jacobian) do where the
-  /// trim fails: continue with the unacceptable trim (default; the paper's
-  /// State Transformation runs) or stop (the paper's Jacobian run).
-  TrimFailurePolicy trim_failure_policy = TrimFailurePolicy::kContinue;
-  /// The three quasi-LPV models of Figs. 3-8 and Table 3, in that order
-  /// (State Transformation, Jacobian, Function Substitution). Any make_model()
-  /// name; a name that cannot be built makes its rows fail (used in tests).
-  std::array<std::string, 3> models = {"state", "jacobian", "function"};
-  /// Function Substitution settings (Gamma, LP method, lambda, grid); its trim
-  /// point and the trim failure policy are set per experiment.
-  ModelFactoryOptions factory;
-  ErrorIndexOptions error_index;
-  /// The trim map of Fig. 2 (rad, m/s, m): alpha -2:12:0.1 deg, V 120:300:1 m/s, 7000 m.
-  std::vector<double> map_alpha_rad = default_map_alpha_rad();
-  std::vector<double> map_speed_m_s = default_map_speed_m_s();
-  double map_altitude_m = 7000.0;
-  /// Experiments to run (ids of kExperimentIds); empty = all. The others are `skipped`.
-  std::vector<std::string> experiments;
-  /// Threads for the jobs and the trim map; 0 = all cores, in [0, 1024].
-  int threads = 0;
-  /// When set and it becomes true, the run stops early and the result is `cancelled`.
-  const std::atomic<bool>* cancel = nullptr;
-
-  /// @throws InputError naming the field (bad rate, unknown experiment id, ...).
-  void Validate() const;
-  /// True when experiment `id` is selected.
-  bool selected(std::string_view id) const;
-
-  static std::vector<double> default_map_alpha_rad();
-  static std::vector<double> default_map_speed_m_s();
-};
 
 /// How an experiment went.
 enum class ExperimentStatus {
@@ -130,6 +46,63 @@ struct EnumNames<ExperimentStatus> {
 };
 /// `ok`, `partial`, `failed`, `skipped`.
 std::string_view to_string(ExperimentStatus status);
+
+/// How a run of the reproduction went: how its simulation ended
+/// (SimulationStatus's names), why it has none (ModelRun's kBuildFailed,
+/// kRunFailed), or that it was not planned (`skipped`, `not run`).
+enum class RunOutcome {
+  kCompleted,
+  kStoppedByModel,
+  kStepSizeCollapse,
+  kNonFiniteState,
+  kInterrupted,
+  kNotBuilt,     ///< the model could not be built
+  kFailed,       ///< the simulation threw, or could not start
+  kSkipped,      ///< a table row whose run was not selected
+  kNotRun,       ///< a figure series without a run
+};
+
+template <>
+struct EnumNames<RunOutcome> {
+  static constexpr std::string_view kWhat = "run outcome";
+  static constexpr std::array<std::pair<RunOutcome, std::string_view>, 9> kNames{{
+      {RunOutcome::kCompleted, "completed"}, {RunOutcome::kStoppedByModel, "stopped_by_model"},
+      {RunOutcome::kStepSizeCollapse, "step_size_collapse"}, {RunOutcome::kNonFiniteState, "non_finite_state"},
+      {RunOutcome::kInterrupted, "interrupted"}, {RunOutcome::kNotBuilt, "build_failed"},
+      {RunOutcome::kFailed, "failed"}, {RunOutcome::kSkipped, "skipped"}, {RunOutcome::kNotRun, "not run"}}};
+};
+std::string_view to_string(RunOutcome outcome);
+/// The outcome of `run` (its ModelRun::status text, which is one of the names).
+RunOutcome run_outcome(const ModelRun& run);
+
+/// The verdict on a claim of the paper.
+enum class ClaimOutcome { kHolds, kPartlyHolds, kDoesNotHold, kNotEvaluated };
+
+template <>
+struct EnumNames<ClaimOutcome> {
+  static constexpr std::string_view kWhat = "claim verdict";
+  static constexpr std::array<std::pair<ClaimOutcome, std::string_view>, 4> kNames{{
+      {ClaimOutcome::kHolds, "holds"}, {ClaimOutcome::kPartlyHolds, "partly holds"},
+      {ClaimOutcome::kDoesNotHold, "does not hold"}, {ClaimOutcome::kNotEvaluated, "not evaluated"}}};
+};
+/// `holds`, `partly holds`, `does not hold`, `not evaluated`.
+std::string_view to_string(ClaimOutcome outcome);
+
+/// What a time marked on a figure is.
+enum class FigureEventKind {
+  kInput,        ///< an input edge
+  kTrimFailure,  ///< the first failed trim of a re-trimming model
+  kStopped,      ///< the end of a run that stopped early
+};
+
+template <>
+struct EnumNames<FigureEventKind> {
+  static constexpr std::string_view kWhat = "figure event";
+  static constexpr std::array<std::pair<FigureEventKind, std::string_view>, 3> kNames{{
+      {FigureEventKind::kInput, "input"}, {FigureEventKind::kTrimFailure, "trim_failure"},
+      {FigureEventKind::kStopped, "stopped"}}};
+};
+std::string_view to_string(FigureEventKind kind);
 
 /// One experiment's outcome.
 struct ExperimentRecord {
@@ -166,18 +139,16 @@ struct ErrorTableRow {
   std::string paper_model;  ///< the paper's row: `state`, `jacobian`, `function1..3`
   std::string deflection;   ///< `1`, `2`, `3`
   std::string run_key;      ///< ReproductionResult::runs key ("" when not run)
-  std::string status;       ///< the run's status, or `skipped`
+  RunOutcome status = RunOutcome::kSkipped;  ///< the run's outcome, or `skipped`
   std::string message;
   RunComparison comparison; ///< ours vs the nonlinear run of the same deflection
   std::optional<PaperTable3Row> paper;
 };
 
-/// A time marked on a figure: an input edge (`input`), the first failed trim
-/// of a re-trimming model (`trim_failure`) or the end of a run that stopped
-/// early (`stopped`).
+/// A time marked on a figure.
 struct FigureEvent {
   double time_s = 0.0;
-  std::string kind;
+  FigureEventKind kind = FigureEventKind::kInput;
   std::string text;
 };
 
@@ -233,7 +204,7 @@ struct ResponseRecord {
 struct ClaimVerdict {
   std::string id;
   std::string text;     ///< the claim as in the paper data
-  std::string verdict;  ///< `holds`, `partly holds`, `does not hold`, `not evaluated`
+  ClaimOutcome verdict = ClaimOutcome::kNotEvaluated;
   std::string reason;   ///< why, with the numbers
   nlohmann::json evidence = nlohmann::json::object();  ///< the numbers behind it
 };
@@ -272,7 +243,7 @@ struct ReproductionResult {
   const ReproductionRun* run(const std::string& key) const;
   /// Deterministic JSON: configuration, trims, run summaries, figures,
   /// tables (ours beside the paper's), claims, experiment statuses. Non-finite
-  /// numbers are null.
+  /// numbers are null (marcos_balas_2001/results_json.cc).
   nlohmann::json results_json() const;
   /// Wall times: total, phases, per experiment, per model build, per run.
   nlohmann::json timing_json() const;
@@ -281,12 +252,5 @@ struct ReproductionResult {
   /// One line per experiment and claim.
   std::string BriefReport() const;
 };
-
-/// Runs the reproduction (see the file comment) with `aircraft` (the paper's
-/// reduced aerodynamic model via `aero`; Fig. 1 also uses the complete one).
-/// @throws InputError for invalid options or a null aircraft. Everything
-///   else is recorded in the result.
-ReproductionResult run_reproduction(std::shared_ptr<const Aircraft> aircraft, const AeroOptions& aero,
-                                    const PaperData& paper, const ReproductionOptions& options = {});
 
 }  // namespace aerolpv

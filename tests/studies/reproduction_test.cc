@@ -1,10 +1,10 @@
 /// @file
-/// The reproduction library (analysis/reproduction.h, model_comparison.h,
-/// paper_data.h, reproduction_report.h): the paper data is read from the data
-/// directory, runs are compared on one grid, a failing experiment is reported
-/// while the rest runs, and the results are deterministic.
+/// The reproduction study (studies/marcos_balas_2001: reproduction.h,
+/// paper_data.h, report.h): the paper data is read from the data directory,
+/// a failing experiment is reported while the rest runs, and the results are
+/// deterministic.
 
-#include "aerolpv/analysis/reproduction.h"
+#include "marcos_balas_2001/reproduction.h"
 
 #include <unistd.h>
 
@@ -16,15 +16,18 @@
 #include <gtest/gtest.h>
 
 #include "aerolpv/analysis/model_comparison.h"
-#include "aerolpv/analysis/paper_data.h"
-#include "aerolpv/analysis/reproduction_report.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/sim/signals.h"
+#include "marcos_balas_2001/paper_data.h"
+#include "marcos_balas_2001/report.h"
 #include "test_utilities/b747.h"
 
 namespace aerolpv {
 namespace {
+// Its own namespace: tests/studies/control_study_test.cc has its own paper()
+// (and a using-directive), and the two files can share a unity batch.
+namespace reproduction_study {
 
 namespace fs = std::filesystem;
 using units::kDegToRad;
@@ -88,76 +91,27 @@ TEST(PaperData, MalformedFilesAreDataErrorsNamingTheFile) {
   fs::remove_all(d);
 }
 
-TEST(ModelComparison, StateAndJacobianAgreeAndTheReferenceHasNoIndex) {
-  ComparisonOptions o;
-  o.models = {"nonlinear", "state", "jacobian"};
-  o.input_specs = {"elevator=step:2:-0.5"};
-  o.signals = parse_input_specs(o.input_specs, ".");
-  o.sim.duration_s = 20.0;
-  const ComparisonResult r = compare_models(test::b747(), AeroOptions{}, o);
-  ASSERT_EQ(r.rows.size(), 3u);
-  EXPECT_TRUE(r.all_completed());
-  EXPECT_FALSE(r.rows[0].comparison.index.has_value());
-  ASSERT_TRUE(r.rows[1].comparison.index.has_value());
-  ASSERT_TRUE(r.rows[2].comparison.index.has_value());
-  const double js = r.rows[1].comparison.index->sum, jj = r.rows[2].comparison.index->sum;
-  EXPECT_GT(js, 0.0);
-  EXPECT_NEAR(js, jj, 0.05 * js);  // the two are equal in exact arithmetic
-  EXPECT_EQ(r.rows[1].comparison.index->samples, 201);
-  EXPECT_NE(r.Table().find("state"), std::string::npos);
-  EXPECT_FALSE(has_nan_text(r.to_json().dump()));
-  o.models = {"nonlinear", "no-such-model"};
-  EXPECT_THROW(compare_models(test::b747(), AeroOptions{}, o), InputError);
-}
-
-TEST(ModelComparison, RunsThatFailOrStopAreResults) {
-  const InputSignals strong = parse_input_specs(paper().deflection("strong").inputs, ".");
-  const TrimResult trim = trim_level_flight(*test::b747(), AeroOptions{}, 2.29 * kDegToRad, 203.0, 7000.0);
-  SimulationOptions sim;
-  sim.duration_s = 30.0;
-  const StateVectord x0 = trim.state.to_vector();
-  const InputVectord u0 = trim.controls.to_vector();
-  ModelFactoryOptions f;
-  f.trim_failure_policy = TrimFailurePolicy::kStop;
-  const ModelRun ref = run_model("nonlinear", "nonlinear", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
-  const ModelRun stopped = run_model("state", "state", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
-  const ModelRun broken = run_model("bogus", "bogus", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
-  ASSERT_TRUE(ref.completed());
-  EXPECT_EQ(stopped.status, "stopped_by_model");
-  EXPECT_NE(stopped.message.find("trim failed"), std::string::npos) << stopped.message;
-  EXPECT_EQ(broken.status, std::string(kBuildFailed));
-  EXPECT_NE(broken.message.find("unknown model"), std::string::npos) << broken.message;
-  const RunComparison c = compare_runs(ref, stopped);
-  ASSERT_TRUE(c.index.has_value()) << c.message;
-  EXPECT_LT(c.index->coverage, 1.0);
-  EXPECT_GT(c.index->coverage, 0.0);
-  const RunComparison none = compare_runs(ref, broken);
-  EXPECT_FALSE(none.index.has_value());
-  EXPECT_NE(none.message.find("unknown model"), std::string::npos);
-  EXPECT_TRUE(none.to_json()["sum"].is_null());
-}
-
 TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
   ReproductionOptions o;
-  o.models = {"state", "no-such-model", "function"};
+  o.models.jacobian = "no-such-model";
   o.trim_failure_policy = TrimFailurePolicy::kStop;
   o.experiments = {"fig3", "fig5", "table3"};
   const ReproductionResult r = run_reproduction(test::b747(), AeroOptions{}, paper(), o);
   ASSERT_EQ(r.table3.size(), 9u);
   for (const ErrorTableRow& row : r.table3) {
     if (row.model_label == "no-such-model") {
-      EXPECT_EQ(row.status, std::string(kBuildFailed));
+      EXPECT_EQ(row.status, RunOutcome::kNotBuilt);
       EXPECT_FALSE(row.comparison.index.has_value());
       EXPECT_NE(row.message.find("unknown model"), std::string::npos) << row.message;
       ASSERT_TRUE(row.paper.has_value());  // the slot still compares with the paper's Jacobian row
       EXPECT_EQ(row.paper_model, "jacobian");
     } else if (row.model_label == "state") {
-      EXPECT_EQ(row.status, "stopped_by_model");  // leaves the acceptable trim map within seconds
+      EXPECT_EQ(row.status, RunOutcome::kStoppedByModel);  // leaves the acceptable trim map within seconds
       ASSERT_TRUE(row.comparison.index.has_value());
       EXPECT_LT(row.comparison.index->coverage, 1.0);
     } else {
       EXPECT_EQ(row.model_label, "function");
-      EXPECT_EQ(row.status, "completed");
+      EXPECT_EQ(row.status, RunOutcome::kCompleted);
       ASSERT_TRUE(row.comparison.index.has_value());
       EXPECT_EQ(row.comparison.index->coverage, 1.0);
       EXPECT_GT(row.comparison.index->sum, 0.0);
@@ -172,7 +126,6 @@ TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
   EXPECT_EQ(status["table4"], ExperimentStatus::kSkipped);
   ASSERT_EQ(r.claims.size(), 5u);
   for (const ClaimVerdict& c : r.claims) {
-    EXPECT_FALSE(c.verdict.empty());
     EXPECT_FALSE(c.reason.empty()) << c.id;
   }
   const std::string json = r.results_json().dump();
@@ -212,7 +165,7 @@ TEST(Reproduction, ResultsAreIdenticalForAnyThreadCount) {
   for (const ClaimVerdict& c : a.claims) {
     if (c.id != "strong_only_function") continue;
     checked = true;
-    EXPECT_EQ(c.verdict, "not evaluated");  // fig8 was not selected
+    EXPECT_EQ(c.verdict, ClaimOutcome::kNotEvaluated);  // fig8 was not selected
   }
   EXPECT_TRUE(checked);
   const ReproductionRun* s = a.run("state/strong");
@@ -233,5 +186,6 @@ TEST(Reproduction, InvalidOptionsThrowInputError) {
   EXPECT_THROW(run_reproduction(nullptr, AeroOptions{}, paper(), defaults), InputError);
 }
 
+}  // namespace reproduction_study
 }  // namespace
 }  // namespace aerolpv

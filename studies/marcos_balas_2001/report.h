@@ -1,6 +1,6 @@
 /// @file
-/// The files of a reproduction (analysis/reproduction.h), all written
-/// atomically (io/atomic_file.h) under one output directory:
+/// Step 5 of the reproduction (marcos_balas_2001/reproduction.h): its files,
+/// all written atomically (io/atomic_file.h) under one output directory:
 ///
 /// | file                         | content                                                            |
 /// |------------------------------|--------------------------------------------------------------------|
@@ -10,7 +10,7 @@
 /// | `data/trim_map_<h>m.csv`     | the Fig. 2 trim map (trim/trim_map.h columns)                      |
 /// | `tables/table3.{md,csv}`, `tables/table4.{md,csv}` | the error tables, ours beside the paper's    |
 /// | `tables/claims.md`           | the claim-by-claim verdicts                                        |
-/// | `figures/*.png`              | drawn by `scripts/make_report.py` (not by this library)            |
+/// | `figures/*.png`              | drawn by `scripts/make_report.py` (started by marcos_balas_2001/figures.h) |
 /// | `report.md`, `report.html`   | the report; the HTML counts its loaded images on load (for the headless check) |
 ///
 /// Tables: numbers as `%.4e` like the paper, `n/a` for a missing value
@@ -25,12 +25,12 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/aircraft/aircraft.h"
-#include "aerolpv/analysis/reproduction.h"
+#include "marcos_balas_2001/result.h"
 
 namespace aerolpv {
 
 /// Whether a figure was drawn (read from `figures/figures.json`, written by
-/// scripts/make_report.py).
+/// scripts/make_report.py; marcos_balas_2001/figures.h).
 struct ReportFigure {
   std::string id;
   bool drawn = false;
@@ -69,10 +69,5 @@ std::string error_table_csv(const std::vector<ErrorTableRow>& rows);
 /// @throws OutputError naming the path that cannot be written.
 void write_reproduction_report(const ReproductionResult& result, const ReportOptions& options,
                                const std::filesystem::path& dir);
-
-/// Reads `dir/figures/figures.json` (written by scripts/make_report.py):
-/// one ReportFigure per figure of `result`; a figure missing from the file, or
-/// a missing or malformed file, gives drawn = false with the reason.
-std::vector<ReportFigure> read_figure_status(const ReproductionResult& result, const std::filesystem::path& dir);
 
 }  // namespace aerolpv

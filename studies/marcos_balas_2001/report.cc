@@ -1,9 +1,10 @@
 /// @file
-/// The reproduction's files and its report in Markdown and HTML
-/// (analysis/reproduction_report.h). Both report formats are rendered from one
-/// small document model, so they carry the same text, tables and figures.
+/// The files of a reproduction and its report in Markdown and HTML
+/// (marcos_balas_2001/report.h), rendered from one document model
+/// (marcos_balas_2001/report_document.h), so both formats carry the same text,
+/// tables and figures.
 
-#include "aerolpv/analysis/reproduction_report.h"
+#include "marcos_balas_2001/report.h"
 
 #include <cctype>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "aerolpv/io/html_text.h"
 #include "aerolpv/io/simulation_csv.h"
 #include "aerolpv/version.h"
+#include "marcos_balas_2001/report_document.h"
 
 namespace aerolpv {
 
@@ -25,162 +27,9 @@ namespace {
 
 using units::kRadToDeg;
 
-// ------------------------------------------------------------------ document model
-
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-struct Block {
-  enum class Kind { kHeading, kParagraph, kBullets, kTable, kImage, kPre };
-  Kind kind = Kind::kParagraph;
-  int level = 2;
-  std::string text;  // heading, paragraph, image caption, pre text
-  std::vector<std::string> items;
-  Table table;
-  std::string src;  // image
-};
-
-struct Document {
-  std::string title;
-  std::vector<Block> blocks;
-  void h(int level, std::string text) { blocks.push_back({Block::Kind::kHeading, level, std::move(text), {}, {}, {}}); }
-  void p(std::string text) { blocks.push_back({Block::Kind::kParagraph, 0, std::move(text), {}, {}, {}}); }
-  void list(std::vector<std::string> items) { blocks.push_back({Block::Kind::kBullets, 0, {}, std::move(items), {}, {}}); }
-  void table(Table t) { blocks.push_back({Block::Kind::kTable, 0, {}, {}, std::move(t), {}}); }
-  void image(std::string src, std::string caption) {
-    blocks.push_back({Block::Kind::kImage, 0, std::move(caption), {}, {}, std::move(src)});
-  }
-  void pre(std::string text) { blocks.push_back({Block::Kind::kPre, 0, std::move(text), {}, {}, {}}); }
-};
-
-std::string md_cell(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out;
-}
-
-std::string to_markdown(const Document& d) {
-  std::ostringstream os;
-  os << "# " << d.title << "\n\n";
-  for (const Block& b : d.blocks) {
-    switch (b.kind) {
-      case Block::Kind::kHeading: os << std::string(static_cast<size_t>(b.level), '#') << ' ' << b.text << "\n\n"; break;
-      case Block::Kind::kParagraph: os << b.text << "\n\n"; break;
-      case Block::Kind::kBullets:
-        for (const std::string& i : b.items) os << "- " << i << "\n";
-        os << "\n";
-        break;
-      case Block::Kind::kTable: {
-        os << "|";
-        for (const std::string& c : b.table.header) os << ' ' << md_cell(c) << " |";
-        os << "\n|";
-        for (size_t i = 0; i < b.table.header.size(); ++i) os << "---|";
-        os << "\n";
-        for (const auto& r : b.table.rows) {
-          os << "|";
-          for (const std::string& c : r) os << ' ' << md_cell(c) << " |";
-          os << "\n";
-        }
-        os << "\n";
-        break;
-      }
-      case Block::Kind::kImage: os << "![" << b.text << "](" << b.src << ")\n\n*" << b.text << "*\n\n"; break;
-      case Block::Kind::kPre: os << "```\n" << b.text << (b.text.empty() || b.text.back() != '\n' ? "\n" : "") << "```\n\n"; break;
-    }
-  }
-  return os.str();
-}
-
-constexpr const char* kHtmlStyle = R"(body{font-family:-apple-system,"Segoe UI",Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}
-table{border-collapse:collapse;margin:0.8em 0;font-size:0.86em}th,td{border:1px solid #bbb;padding:3px 7px;vertical-align:top}
-th{background:#f0f0f0;text-align:left}td{text-align:left}td.num{text-align:right;white-space:nowrap}tr.paper td{color:#555;background:#fafafa}
-code{background:#f4f4f4;padding:0 3px;border-radius:3px}pre{background:#f6f6f6;padding:0.8em;overflow-x:auto;font-size:0.85em}
-figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-style:italic;color:#444;font-size:0.9em}
-#image-check{color:#666;font-size:0.85em})";
-
-constexpr const char* kHtmlScript = R"(<script>
-// Counts the images that loaded (naturalWidth > 0) and writes the counts into
-// the DOM, for scripts/check_report_html.py (headless Chromium --dump-dom).
-window.addEventListener('load', function () {
-  var images = document.images, loaded = 0;
-  for (var i = 0; i < images.length; i++) {
-    if (images[i].complete && images[i].naturalWidth > 0) loaded++;
-  }
-  var d = document.getElementById('image-check');
-  d.setAttribute('data-loaded', String(loaded));
-  d.setAttribute('data-total', String(images.length));
-  d.setAttribute('data-state', 'done');
-  d.textContent = loaded + ' of ' + images.length + ' figures loaded.';
-});
-</script>)";
-
-/// A cell that is a number (possibly bold, with a note in parentheses) is right-aligned.
-bool is_numeric(const std::string& c) {
-  size_t i = 0;
-  while (i < c.size() && (c[i] == '*' || c[i] == ' ')) ++i;
-  if (i < c.size() && (c[i] == '-' || c[i] == '+')) ++i;
-  return i < c.size() && std::isdigit(static_cast<unsigned char>(c[i])) && c.find(' ', i) == std::string::npos
-             ? true
-             : (i < c.size() && std::isdigit(static_cast<unsigned char>(c[i])) && c.find("(coverage") != std::string::npos);
-}
-
-/// GitHub-style anchor of a heading: lower case, spaces to '-', other punctuation dropped.
-std::string slug(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
-    else if (ch == ' ' || ch == '-') out += '-';
-  }
-  return out;
-}
-
-std::string to_html(const Document& d) {
-  std::ostringstream os;
-  os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(d.title)
-     << "</title>\n<style>" << kHtmlStyle << "</style>\n</head>\n<body>\n<h1>" << inline_html(d.title) << "</h1>\n";
-  for (const Block& b : d.blocks) {
-    switch (b.kind) {
-      case Block::Kind::kHeading:
-        os << "<h" << b.level << " id=\"" << slug(b.text) << "\">" << inline_html(b.text) << "</h" << b.level << ">\n";
-        break;
-      case Block::Kind::kParagraph: os << "<p>" << inline_html(b.text) << "</p>\n"; break;
-      case Block::Kind::kBullets:
-        os << "<ul>\n";
-        for (const std::string& i : b.items) os << "<li>" << inline_html(i) << "</li>\n";
-        os << "</ul>\n";
-        break;
-      case Block::Kind::kTable: {
-        os << "<table>\n<thead><tr>";
-        for (const std::string& c : b.table.header) os << "<th>" << inline_html(c) << "</th>";
-        os << "</tr></thead>\n<tbody>\n";
-        for (const auto& r : b.table.rows) {
-          const bool paper_row = r.size() > 2 && r[2] == "paper";
-          os << (paper_row ? "<tr class=\"paper\">" : "<tr>");
-          for (const std::string& c : r) os << (is_numeric(c) ? "<td class=\"num\">" : "<td>") << inline_html(c) << "</td>";
-          os << "</tr>\n";
-        }
-        os << "</tbody>\n</table>\n";
-        break;
-      }
-      case Block::Kind::kImage:
-        os << "<figure><img src=\"" << html_escape(b.src) << "\" alt=\"" << html_escape(b.text)
-           << "\"><figcaption>" << inline_html(b.text) << "</figcaption></figure>\n";
-        break;
-      case Block::Kind::kPre: os << "<pre>" << html_escape(b.text) << "</pre>\n"; break;
-    }
-  }
-  os << "<p id=\"image-check\" data-state=\"pending\" data-loaded=\"0\" data-total=\"0\">Figure check pending "
-        "(needs JavaScript).</p>\n"
-     << kHtmlScript << "\n</body>\n</html>\n";
-  return os.str();
-}
+using marcos_balas_2001::Block;
+using marcos_balas_2001::Document;
+using marcos_balas_2001::Table;
 
 // ------------------------------------------------------------------ helpers
 
@@ -277,7 +126,8 @@ Table error_table(const ReproductionResult& R, const std::vector<ErrorTableRow>&
   t.header = {"model", "defl.", "source", "status", "J1 (alpha)", "J2 (V)", "J3 (h)", "J4 (theta)", "J5 (q)", "sum",
               "ours / paper"};
   for (const ErrorTableRow& r : rows) {
-    std::vector<std::string> ours = {"`" + r.model_label + "`", defl_text(r.deflection), "aerolpv", r.status};
+    std::vector<std::string> ours = {"`" + r.model_label + "`", defl_text(r.deflection), "aerolpv",
+                                     std::string(to_string(r.status))};
     std::string ratio = "n/a";
     if (r.comparison.index) {
       const ErrorIndex& e = *r.comparison.index;
@@ -322,10 +172,8 @@ void add_deviations(Document& doc, const std::vector<ErrorTableRow>& rows) {
   }
 }
 
-Document build_document(const ReproductionResult& R, const ReportOptions& o) {
-  Document doc;
-  doc.title = "Reproduction of Marcos & Balas (2001), LPV modelling of the B747-100/200 longitudinal motion";
-  const PaperTrimPoint& tp = R.paper.trim_point;
+/// Who wrote the report and where its numbers come from.
+void add_introduction(Document& doc, const ReproductionResult& R, const ReportOptions& o) {
   doc.p(fmt::format(
       "Written by `aerolpv reproduce`{} (aerolpv {}). Every number in this report was computed by the run that wrote it (all "
       "of them are also in [results.json](results.json); wall times only in the Timing section and "
@@ -334,8 +182,10 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
       "orderings, not digits: the aircraft data behind the paper (FTLAB747) is not public, aerolpv uses the "
       "Hanke tables with a 675,000 lb weight (docs/model.md).",
       o.command.empty() ? "" : " (`" + o.command + "`)", kVersion, R.paper.table3_file, R.paper.experiments_file));
+}
 
-  // Summary
+/// The experiments' statuses and the claims' verdicts.
+void add_summary(Document& doc, const ReproductionResult& R) {
   doc.h(2, "Summary");
   {
     Table t;
@@ -346,12 +196,15 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     doc.table(t);
     Table c;
     c.header = {"claim of the paper", "verdict here"};
-    for (const ClaimVerdict& v : R.claims) c.rows.push_back({v.text, "**" + v.verdict + "**"});
+    for (const ClaimVerdict& v : R.claims) c.rows.push_back({v.text, "**" + std::string(to_string(v.verdict)) + "**"});
     doc.table(c);
     doc.p("The reasons are in [Claims](#claims) below.");
   }
+}
 
-  // Set-up
+/// Aircraft, start trim, time grid, error index and models.
+void add_setup(Document& doc, const ReproductionResult& R) {
+  const PaperTrimPoint& tp = R.paper.trim_point;
   doc.h(2, "Set-up");
   {
     std::vector<std::string> items;
@@ -386,15 +239,18 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
         "Quasi-LPV models: `{}`, `{}`, `{}`. Function Substitution: Gamma {:g}, `{}` LPs on alpha {:g}..{:g} deg "
         "({}) x V {:g}..{:g} m/s ({}) x h {:g}..{:g} m ({}) plus the trim point's coordinates. Re-trimming models "
         "(State Transformation, Jacobian): a trim outside the acceptable map ({}) → `{}`.",
-        R.options.models[0], R.options.models[1], R.options.models[2], R.options.factory.gamma,
+        R.options.models.state_transformation, R.options.models.jacobian, R.options.models.function_substitution, R.options.factory.gamma,
         to_string(R.options.factory.decomposition_method), g.alpha_rad.front() * kRadToDeg, g.alpha_rad.back() * kRadToDeg,
         g.alpha_rad.size(), g.speed_m_s.front(), g.speed_m_s.back(), g.speed_m_s.size(), g.altitude_m.front(),
         g.altitude_m.back(), g.altitude_m.size(), to_string(R.options.factory.trim_failure_criterion),
         to_string(R.options.trim_failure_policy)));
     doc.list(items);
   }
+}
 
-  // Fig. 1
+/// Fig. 1: the two aerodynamic models, each from its conventional trim.
+void add_figure1(Document& doc, const ReproductionResult& R, const ReportOptions& o) {
+  const PaperTrimPoint& tp = R.paper.trim_point;
   if (R.options.selected("fig1")) {
     doc.h(2, "Fig. 1: complete vs reduced aerodynamic model");
     doc.p(fmt::format(
@@ -419,8 +275,11 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     doc.list({run_line(R, R.fig1.reduced_key), run_line(R, R.fig1.complete_key)});
     add_figure(doc, R, o, "fig1");
   }
+}
 
-  // Fig. 2
+/// Fig. 2: the trim map and its reasons.
+void add_figure2(Document& doc, const ReproductionResult& R, const ReportOptions& o) {
+  const PaperTrimPoint& tp = R.paper.trim_point;
   if (R.options.selected("fig2")) {
     doc.h(2, "Fig. 2: the trim map");
     if (R.fig2.computed) {
@@ -450,8 +309,10 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     }
     add_figure(doc, R, o, "fig2");
   }
+}
 
-  // Figs. 3-8
+/// Figs. 3-8: nonlinear vs each quasi-LPV model.
+void add_slot_figures(Document& doc, const ReproductionResult& R, const ReportOptions& o) {
   bool any_qlpv_fig = false;
   for (const FigureRecord& f : R.figures) any_qlpv_fig = any_qlpv_fig || (f.id != "fig1" && f.id != "fig2");
   if (any_qlpv_fig) {
@@ -467,8 +328,10 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
       add_figure(doc, R, o, f.id);
     }
   }
+}
 
-  // The responses: the yardstick of the errors.
+/// The responses: the yardstick of the errors.
+void add_responses(Document& doc, const ReproductionResult& R) {
   if (!R.responses.empty()) {
     doc.h(2, "The nonlinear responses");
     doc.p("The yardstick for the errors below: J_still is the error index of holding the trim state for the whole "
@@ -485,19 +348,24 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     }
     doc.table(t);
   }
+}
 
-  // Table 3
+/// Table 3: the three quasi-LPV models beside the paper's.
+void add_table3(Document& doc, const ReproductionResult& R) {
   if (R.options.selected("table3")) {
     doc.h(2, "Table 3: error index of the three quasi-LPV models");
     doc.p(fmt::format("Deflections 1-3 of Table 1 from the paper's trim; `{}` is built at the paper's trim point "
                       "(the paper's `function1`). For each model and deflection the first line is ours, the second "
                       "the paper's (J1 of its state and Jacobian blocks was lost in the paper's text); the last "
                       "column is our sum over the paper's.",
-                      R.options.models[2]));
+                      R.options.models.function_substitution));
     doc.table(error_table(R, R.table3));
     add_deviations(doc, R.table3);
   }
-  // Table 4
+}
+
+/// Table 4: Function Substitution at the Table 2 points beside the paper's.
+void add_table4(Document& doc, const ReproductionResult& R) {
   if (R.options.selected("table4")) {
     doc.h(2, "Table 4: Function Substitution at the three Table 2 trim points");
     doc.p("Each model is built at its Table 2 trim point and simulated from the paper's trim point (2.29 deg, "
@@ -517,17 +385,21 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     doc.table(error_table(R, R.table4));
     add_deviations(doc, R.table4);
   }
+}
 
-  // Claims
+/// A verdict and its reason per claim.
+void add_claims(Document& doc, const ReproductionResult& R) {
   doc.h(2, "Claims");
   doc.p("Each claim of the paper (the list in the paper data), checked against this run's numbers.");
   for (const ClaimVerdict& v : R.claims) {
-    doc.h(3, fmt::format("{}: {}", v.id, v.verdict));
+    doc.h(3, fmt::format("{}: {}", v.id, to_string(v.verdict)));
     doc.p("*Paper:* " + v.text + ".");
     doc.p("*Here:* " + v.reason);
   }
+}
 
-  // Timing
+/// The timing breakdown (the only numbers not in results.json).
+void add_timing(Document& doc, const ReproductionResult& R, const ReportOptions& o) {
   doc.h(2, "Timing");
   {
     std::string t = R.TimingReport();
@@ -536,8 +408,10 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
     doc.pre(t);
     doc.p("Wall times vary between runs and machines; they are the only numbers not in results.json.");
   }
+}
 
-  // Files
+/// What else the output directory holds.
+void add_files(Document& doc, const ReportOptions& o) {
   doc.h(2, "Files");
   doc.list({"[results.json](results.json): every number above; [timing.json](timing.json): wall times",
             "[tables/table3.md](tables/table3.md), [tables/table3.csv](tables/table3.csv), "
@@ -547,6 +421,23 @@ Document build_document(const ReproductionResult& R, const ReportOptions& o) {
             "derived quantities) and the trim map",
             "`figures/*.png`: drawn by `scripts/make_report.py` from results.json and the CSVs" +
                 (o.plot_backend.empty() ? std::string() : " (" + o.plot_backend + ")")});
+}
+
+Document build_document(const ReproductionResult& R, const ReportOptions& o) {
+  Document doc;
+  doc.title = "Reproduction of Marcos & Balas (2001), LPV modelling of the B747-100/200 longitudinal motion";
+  add_introduction(doc, R, o);
+  add_summary(doc, R);
+  add_setup(doc, R);
+  add_figure1(doc, R, o);
+  add_figure2(doc, R, o);
+  add_slot_figures(doc, R, o);
+  add_responses(doc, R);
+  add_table3(doc, R);
+  add_table4(doc, R);
+  add_claims(doc, R);
+  add_timing(doc, R, o);
+  add_files(doc, o);
   return doc;
 }
 
@@ -568,7 +459,7 @@ std::string error_table_csv(const std::vector<ErrorTableRow>& rows) {
   os << "model,paper_model,deflection,source,status,J1,J2,J3,J4,J5,sum,coverage,floored_samples,message\n";
   for (const ErrorTableRow& r : rows) {
     os << csv_quote(r.model_label) << ',' << csv_quote(r.paper_model) << ',' << r.deflection << ",aerolpv,"
-       << csv_quote(r.status);
+       << csv_quote(std::string(to_string(r.status)));
     if (r.comparison.index) {
       const ErrorIndex& e = *r.comparison.index;
       for (double j : e.j) os << ',' << csv_num(j);
@@ -632,7 +523,7 @@ void write_reproduction_data(const ReproductionResult& R, const Aircraft& aircra
     std::ostringstream os;
     os << "# Claims of Marcos & Balas (2001), checked by aerolpv\n\n";
     for (const ClaimVerdict& c : R.claims) {
-      os << "## " << c.id << ": " << c.verdict << "\n\n*Paper:* " << c.text << ".\n\n*Here:* " << c.reason << "\n\n";
+      os << "## " << c.id << ": " << to_string(c.verdict) << "\n\n*Paper:* " << c.text << ".\n\n*Here:* " << c.reason << "\n\n";
     }
     write_text(dir / "tables" / "claims.md", os.str());
   }
@@ -653,38 +544,6 @@ void write_reproduction_report(const ReproductionResult& result, const ReportOpt
   const Document doc = build_document(result, options);
   write_text(dir / "report.md", to_markdown(doc));
   write_text(dir / "report.html", to_html(doc));
-}
-
-std::vector<ReportFigure> read_figure_status(const ReproductionResult& result, const std::filesystem::path& dir) {
-  std::vector<ReportFigure> out;
-  nlohmann::json j;
-  std::string problem;
-  const std::filesystem::path file = dir / "figures" / "figures.json";
-  std::ifstream in(file);
-  if (!in) {
-    problem = "the plotting script wrote no figures/figures.json";
-  } else {
-    try {
-      in >> j;
-    } catch (const std::exception& e) {
-      problem = fmt::format("figures/figures.json is malformed: {}", e.what());
-    }
-  }
-  for (const FigureRecord& f : result.figures) {
-    ReportFigure r;
-    r.id = f.id;
-    if (!problem.empty()) {
-      r.message = problem;
-    } else if (j.contains("figures") && j["figures"].contains(f.id) && j["figures"][f.id].is_object()) {
-      const nlohmann::json& s = j["figures"][f.id];
-      r.drawn = s.value("drawn", false) && std::filesystem::exists(dir / f.file);
-      r.message = s.value("message", std::string(r.drawn ? "" : "not drawn"));
-    } else {
-      r.message = "the plotting script did not report this figure";
-    }
-    out.push_back(r);
-  }
-  return out;
 }
 
 }  // namespace aerolpv

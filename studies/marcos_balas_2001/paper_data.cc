@@ -1,7 +1,7 @@
 /// @file
-/// Reading the paper's published numbers (analysis/paper_data.h).
+/// Reading the paper's published numbers (marcos_balas_2001/paper_data.h).
 
-#include "aerolpv/analysis/paper_data.h"
+#include "marcos_balas_2001/paper_data.h"
 
 #include <cerrno>
 #include <cmath>

@@ -48,7 +48,8 @@ TEST(ModelComparison, StateAndJacobianAgreeAndTheReferenceHasNoIndex) {
 }
 
 TEST(ModelComparison, RunsThatFailOrStopAreResults) {
-  const InputSignals strong = parse_input_specs({"stabilizer=pulses:2-10:+5,20-28:-5"}, ".")  // the paper's strong doublet;
+  // The paper's strong doublet.
+  const InputSignals strong = parse_input_specs({"stabilizer=pulses:2-10:+5,20-28:-5"}, ".");
   const TrimResult trim = trim_level_flight(*test::b747(), AeroOptions{}, 2.29 * kDegToRad, 203.0, 7000.0);
   SimulationOptions sim;
   sim.duration_s = 30.0;

@@ -20,6 +20,7 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/io/atomic_file.h"
+#include "aerolpv/io/started_program.h"
 #include "aerolpv/core/validate.h"
 #include "started_program.h"
 
@@ -249,17 +250,6 @@ std::filesystem::path prepare_report_dir(const std::string& out, const std::stri
   }
   check_writable(dir / probe_file);
   return dir;
-}
-
-std::string display_command(const std::vector<std::string>& argv) {
-  std::string out;
-  for (const std::string& a : argv) {
-    if (!out.empty()) out += ' ';
-    out += '\'';
-    for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    out += '\'';
-  }
-  return out;
 }
 
 void print_json_line(const nlohmann::json& j) {

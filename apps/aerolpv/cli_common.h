@@ -133,9 +133,6 @@ void require_plot_package(const std::string& python);
 /// @throws OutputError naming the directory and the reason.
 std::filesystem::path prepare_report_dir(const std::string& out, const std::string& probe_file);
 
-/// argv as one line a person can paste into a shell (single-quoted words).
-std::string display_command(const std::vector<std::string>& argv);
-
 /// Prints one JSON object on one line to stdout. Strings that are not valid
 /// UTF-8 (a file name is any byte string on Linux) are printed with U+FFFD
 /// in place of the bad bytes instead of failing the command.

@@ -13,6 +13,7 @@
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/trim/grid_range.h"
 #include "aerolpv/trim/trim_map.h"
+#include "aerolpv/io/started_program.h"
 #include "cli_common.h"
 
 namespace aerolpv::cli {
@@ -86,7 +87,7 @@ Command register_trim_map(CLI::App& app) {
       // No shell: the file names are passed as they are.
       if (const int rc = run_program(plot_cmd); rc != 0) {
         throw OutputError(fmt::format("plotting '{}' failed (exit status {}; command: {})", args->plot, rc,
-                                      display_command(plot_cmd)));
+                                      shell_quoted(plot_cmd)));
       }
     }
     if (args->json) {

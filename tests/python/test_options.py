@@ -73,8 +73,9 @@ def test_model_options_reach_the_model_and_default_to_the_start_point():
     m = aerolpv.make_model("function", options=mf)
     assert m.decomposition.gamma == 0.2 and m.decomposition.shape == (4, 3, 3)  # trim point 2.29 deg inserted
     # No inputs: started at its own trim point (the start), the model is at rest.
+    around = dict(alpha_deg=[2.0, 4.0, 6.0], speed_m_s=[170.0, 200.0], altitude_m=[8000.0, 10000.0])
     rest = aerolpv.simulate("function", alpha_deg=4.5, speed_m_s=185.0, altitude_m=9000.0, duration_s=5,
-                            model_options=dict(function_grid=grid))
+                            model_options=dict(function_grid=around))
     assert np.abs(rest.x[-1] - rest.x[0]).max() < 1e-9
     with pytest.raises(ValueError, match="function_grid.gamma = 0.3 is not used"):
         aerolpv.make_model("function", options=dict(function_grid=dict(gamma=0.3)))

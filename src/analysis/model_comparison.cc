@@ -29,12 +29,12 @@ ModelRun simulate_into(ModelRun run, const DynamicModel& model, const StateVecto
   try {
     run.result = simulate(model, x0, u0, signals, sim, cancel);
     run.simulated = true;
-    run.status = std::string(to_string(run.result.summary.status));
+    run.status = model_run_status(run.result.summary.status);
     run.message = run.result.summary.message;
   } catch (const std::exception& e) {
     run.simulated = false;
     run.result = SimulationResult{};
-    run.status = std::string(kRunFailed);
+    run.status = ModelRunStatus::kFailed;
     run.message = fmt::format("simulating '{}' failed: {}", run.label, e.what());
   }
   run.simulate_time_s = seconds_since(t0);
@@ -42,6 +42,17 @@ ModelRun simulate_into(ModelRun run, const DynamicModel& model, const StateVecto
 }
 
 }  // namespace
+
+ModelRunStatus model_run_status(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::kCompleted: return ModelRunStatus::kCompleted;
+    case SimulationStatus::kStoppedByModel: return ModelRunStatus::kStoppedByModel;
+    case SimulationStatus::kStepSizeCollapse: return ModelRunStatus::kStepSizeCollapse;
+    case SimulationStatus::kNonFiniteState: return ModelRunStatus::kNonFiniteState;
+    case SimulationStatus::kInterrupted: return ModelRunStatus::kInterrupted;
+  }
+  return ModelRunStatus::kFailed;
+}
 
 nlohmann::json json_number_or_null(double v) { return json_number(v); }
 
@@ -56,7 +67,7 @@ nlohmann::json ModelRun::to_json() const {
   j["built"] = built;
   j["simulated"] = simulated;
   j["completed"] = completed();
-  j["status"] = status;
+  j["status"] = std::string(enum_name(status));
   j["message"] = message;
   if (simulated) {
     const SimulationSummary& s = result.summary;
@@ -109,7 +120,7 @@ ModelRun run_model(std::string label, std::string_view model_name, std::shared_p
     model = make_model(model_name, std::move(aircraft), aero, factory);
   } catch (const std::exception& e) {
     run.build_time_s = seconds_since(t0);
-    run.status = std::string(kBuildFailed);
+    run.status = ModelRunStatus::kBuildFailed;
     run.message = fmt::format("building model '{}' failed: {}", run.model, e.what());
     return run;
   }
@@ -214,7 +225,7 @@ std::string ComparisonResult::Table() const {
       js[5] = format_or_na(e.sum);
     }
     os << fmt::format("{:<14} {:<17} {:>7} {:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n", r.run.label,
-                      r.run.status, format_or_na(t_end, "{:.2f}"), cov, js[0], js[1], js[2], js[3], js[4], js[5],
+                      enum_name(r.run.status), format_or_na(t_end, "{:.2f}"), cov, js[0], js[1], js[2], js[3], js[4], js[5],
                       r.run.simulated ? std::to_string(r.run.result.summary.trim_failures) : std::string("n/a"));
   }
   for (const ComparisonRow& r : rows) {

@@ -279,7 +279,7 @@ StrongRun strong_run(const ReproductionResult& R, const FigureRecord* f) {
 nlohmann::json strong_run_evidence(const StrongRun& s) {
   const ModelRun* r = s.run;
   if (r == nullptr) return nlohmann::json(nullptr);
-  nlohmann::json e = {{"model", r->label}, {"status", r->status}, {"J", json_number_or_null(s.j)}};
+  nlohmann::json e = {{"model", r->label}, {"status", std::string(enum_name(r->status))}, {"J", json_number_or_null(s.j)}};
   e["trim_failures"] = r->simulated ? nlohmann::json(r->result.summary.trim_failures) : nlohmann::json(nullptr);
   e["first_trim_failure_time_s"] =
       r->simulated ? json_number_or_null(r->result.summary.first_trim_failure_time_s) : nlohmann::json(nullptr);
@@ -313,7 +313,7 @@ std::string nonlinear_extent(const ReproductionRun* nl, nlohmann::json& ev) {
 std::string describe_strong_run(const StrongRun& s, double yard) {
   const ModelRun* r = s.run;
   if (r == nullptr) return std::string("not run");
-  std::string out = fmt::format("{} {}", r->label, r->status);
+  std::string out = fmt::format("{} {}", r->label, enum_name(r->status));
   if (std::isfinite(s.j)) {
     out += fmt::format(", J = {}", sci(s.j));
     if (std::isfinite(yard) && yard > 0) out += fmt::format(" ({:.2f} of J_still)", s.j / yard);

@@ -90,9 +90,9 @@ std::string run_line(const ReproductionResult& R, const std::string& key) {
   const ReproductionRun* r = R.run(key);
   if (r == nullptr) return "not run";
   const ModelRun& m = r->run;
-  if (!m.simulated) return fmt::format("`{}`: **{}** — {}", m.label, m.status, m.message);
+  if (!m.simulated) return fmt::format("`{}`: **{}** — {}", m.label, enum_name(m.status), m.message);
   const SimulationSummary& s = m.result.summary;
-  std::string out = fmt::format("`{}`: {} at t = {:.2f} s, {} steps, {} right-hand-side evaluations", m.label, m.status,
+  std::string out = fmt::format("`{}`: {} at t = {:.2f} s, {} steps, {} right-hand-side evaluations", m.label, enum_name(m.status),
                                 s.final_time_s, s.accepted_steps, s.rhs_evaluations);
   if (s.trim_failures > 0) {
     out += fmt::format(", {} failed trims (first at t = {} s)", s.trim_failures, f2(s.first_trim_failure_time_s));

@@ -11,7 +11,10 @@ std::string_view to_string(RunOutcome outcome) { return enum_name(outcome); }
 std::string_view to_string(ClaimOutcome outcome) { return enum_name(outcome); }
 std::string_view to_string(FigureEventKind kind) { return enum_name(kind); }
 
-RunOutcome run_outcome(const ModelRun& run) { return find_enum<RunOutcome>(run.status).value_or(RunOutcome::kFailed); }
+// RunOutcome extends ModelRunStatus with the outcomes of runs that were not planned; the names are the same.
+RunOutcome run_outcome(const ModelRun& run) {
+  return find_enum<RunOutcome>(enum_name(run.status)).value_or(RunOutcome::kFailed);
+}
 
 const ReproductionRun* ReproductionResult::run(const std::string& key) const {
   const auto it = runs.find(key);

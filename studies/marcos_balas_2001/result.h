@@ -48,8 +48,8 @@ struct EnumNames<ExperimentStatus> {
 std::string_view to_string(ExperimentStatus status);
 
 /// How a run of the reproduction went: how its simulation ended
-/// (SimulationStatus's names), why it has none (ModelRun's kBuildFailed,
-/// kRunFailed), or that it was not planned (`skipped`, `not run`).
+/// (ModelRun's ModelRunStatus, with the same names), or that it was not planned
+/// (`skipped`, `not run`).
 enum class RunOutcome {
   kCompleted,
   kStoppedByModel,
@@ -72,7 +72,7 @@ struct EnumNames<RunOutcome> {
       {RunOutcome::kFailed, "failed"}, {RunOutcome::kSkipped, "skipped"}, {RunOutcome::kNotRun, "not run"}}};
 };
 std::string_view to_string(RunOutcome outcome);
-/// The outcome of `run` (its ModelRun::status text, which is one of the names).
+/// The outcome of `run` (its ModelRun::status, by name).
 RunOutcome run_outcome(const ModelRun& run);
 
 /// The verdict on a claim of the paper.

@@ -29,7 +29,7 @@ ModelRun failed_run(const PlannedRun& job, const std::string& message) {
   ModelRun r;
   r.label = job.label;
   r.model = job.model;
-  r.status = std::string(kRunFailed);
+  r.status = ModelRunStatus::kFailed;
   r.message = message;
   return r;
 }
@@ -102,7 +102,7 @@ void run_shared(const ReproductionPlan& plan, const SimulationOptions& sim, cons
     j.result = failed_run(j, j.precondition_error);
   } else if (!b.built) {
     j.result = failed_run(j, b.error);
-    j.result.status = std::string(kBuildFailed);
+    j.result.status = ModelRunStatus::kBuildFailed;
   } else {
     j.result = run_built_model(j.label, j.model, *b.built, j.x0, j.u0, plan.signals.at(j.deflection), sim, cancel);
     j.result.build_time_s = 0.0;

@@ -61,9 +61,11 @@ TEST(ModelComparison, RunsThatFailOrStopAreResults) {
   const ModelRun stopped = run_model("state", "state", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
   const ModelRun broken = run_model("bogus", "bogus", test::b747(), AeroOptions{}, f, x0, u0, strong, sim);
   ASSERT_TRUE(ref.completed());
-  EXPECT_EQ(stopped.status, "stopped_by_model");
+  EXPECT_EQ(stopped.status, ModelRunStatus::kStoppedByModel);
+  EXPECT_EQ(stopped.to_json().at("status"), "stopped_by_model");
   EXPECT_NE(stopped.message.find("trim failed"), std::string::npos) << stopped.message;
-  EXPECT_EQ(broken.status, std::string(kBuildFailed));
+  EXPECT_EQ(broken.status, ModelRunStatus::kBuildFailed);
+  EXPECT_EQ(broken.to_json().at("status"), "build_failed");
   EXPECT_NE(broken.message.find("unknown model"), std::string::npos) << broken.message;
   const RunComparison c = compare_runs(ref, stopped);
   ASSERT_TRUE(c.index.has_value()) << c.message;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@
 #include "aerolpv/aero/aero_options.h"
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/analysis/error_index.h"
+#include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/pipeline/trimmed_simulation.h"
@@ -34,10 +36,29 @@
 
 namespace aerolpv {
 
-/// Status text of a run whose model could not be built.
-inline constexpr std::string_view kBuildFailed = "build_failed";
-/// Status text of a run whose simulation threw.
-inline constexpr std::string_view kRunFailed = "failed";
+/// How one model run ended: its simulation's status, or why there is none.
+enum class ModelRunStatus {
+  kCompleted,         ///< SimulationStatus::kCompleted
+  kStoppedByModel,    ///< SimulationStatus::kStoppedByModel
+  kStepSizeCollapse,  ///< SimulationStatus::kStepSizeCollapse
+  kNonFiniteState,    ///< SimulationStatus::kNonFiniteState
+  kInterrupted,       ///< SimulationStatus::kInterrupted
+  kBuildFailed,       ///< the model could not be built
+  kFailed,            ///< the simulation threw (or could not start)
+};
+
+template <>
+struct EnumNames<ModelRunStatus> {
+  static constexpr std::string_view kWhat = "run status";
+  static constexpr std::array<std::pair<ModelRunStatus, std::string_view>, 7> kNames{{
+      {ModelRunStatus::kCompleted, "completed"}, {ModelRunStatus::kStoppedByModel, "stopped_by_model"},
+      {ModelRunStatus::kStepSizeCollapse, "step_size_collapse"}, {ModelRunStatus::kNonFiniteState, "non_finite_state"},
+      {ModelRunStatus::kInterrupted, "interrupted"}, {ModelRunStatus::kBuildFailed, "build_failed"},
+      {ModelRunStatus::kFailed, "failed"}}};
+};
+
+/// The run status of a simulation that returned (same names as SimulationStatus).
+ModelRunStatus model_run_status(SimulationStatus status);
 
 /// One model simulated (or not) from a start state.
 struct ModelRun {
@@ -45,8 +66,8 @@ struct ModelRun {
   std::string model;  ///< make_model() name (e.g. `function`)
   bool built = false;      ///< the model was built
   bool simulated = false;  ///< simulate() returned (completed or ended early)
-  /// to_string(SimulationStatus) when simulated; kBuildFailed or kRunFailed otherwise.
-  std::string status = std::string(kBuildFailed);
+  /// model_run_status(summary.status) when simulated; kBuildFailed or kFailed otherwise.
+  ModelRunStatus status = ModelRunStatus::kBuildFailed;
   std::string message;      ///< why it ended (simulator message or the exception text)
   SimulationResult result;  ///< samples (empty when not simulated)
   double build_time_s = 0.0;     ///< building the model (e.g. the LP decomposition), s

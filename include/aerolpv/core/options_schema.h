@@ -156,25 +156,27 @@ class OptionsValidator {
 
   template <class T>
   void Visit(const Field<T>& f) {
-    const std::string path = prefix_.empty() ? std::string(f.name) : prefix_ + "." + std::string(f.name);
+    // The path is only built for a message or a nested struct: trims validate
+    // their options on every call, so the common case allocates nothing.
+    const auto path = [&] { return prefix_.empty() ? std::string(f.name) : prefix_ + "." + std::string(f.name); };
     if constexpr (SerializableOptions<T>) {
-      OptionsValidator inner(path);
+      OptionsValidator inner(path());
       f.value->Serialize(&inner);
     } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
       const double v = static_cast<double>(*f.value) * f.to_display;
       if (!in_range(f, v)) {
-        throw InputError(fmt::format("{} = {:g} is outside {}", path, v, describe_range(f)));
+        throw InputError(fmt::format("{} = {:g} is outside {}", path(), v, describe_range(f)));
       }
     } else if constexpr (NamedEnum<T>) {
       if (enum_name(*f.value) == "?") {
-        throw InputError(fmt::format("{} = {} is not a known {} (allowed: {})", path, static_cast<int>(*f.value),
+        throw InputError(fmt::format("{} = {} is not a known {} (allowed: {})", path(), static_cast<int>(*f.value),
                                      EnumNames<T>::kWhat, enum_choices<T>()));
       }
     } else if constexpr (kIsNumberList<T>) {
-      const std::vector<double> shown = shown_list(f);
-      for (size_t i = 0; i < shown.size(); ++i) {
-        if (!in_range(f, shown[i])) {
-          throw InputError(fmt::format("{}[{}] = {:g} is outside {}", path, i, shown[i], describe_range(f)));
+      for (size_t i = 0; i < static_cast<size_t>(f.value->size()); ++i) {
+        const double shown = (*f.value)[i] * f.to_display;
+        if (!in_range(f, shown)) {
+          throw InputError(fmt::format("{}[{}] = {:g} is outside {}", path(), i, shown, describe_range(f)));
         }
       }
     }
@@ -192,8 +194,9 @@ void validate_options(T& options, std::string prefix) {
 }
 template <SerializableOptions T>
 void validate_options(const T& options, std::string prefix) {
-  T copy = options;
-  validate_options(copy, std::move(prefix));
+  // Serialize is not const (other visitors write through the field
+  // pointers); the validator only reads, so no copy is needed.
+  validate_options(const_cast<T&>(options), std::move(prefix));
 }
 
 }  // namespace aerolpv

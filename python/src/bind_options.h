@@ -34,7 +34,9 @@ namespace options_detail {
 /// The attribute name of a field: its name, with `_` appended to a Python keyword.
 inline std::string python_name(std::string_view name) {
   const std::string n(name);
-  const bool keyword = py::module_::import("keyword").attr("iskeyword")(n).cast<bool>();
+  // Looked up once; leaked on purpose (no Python object destroyed after the interpreter).
+  static const py::object* const iskeyword = new py::object(py::module_::import("keyword").attr("iskeyword"));
+  const bool keyword = (*iskeyword)(n).cast<bool>();
   return keyword ? n + "_" : n;
 }
 
@@ -212,6 +214,7 @@ struct PropertyBinder {
 /// values such as a warm start).
 template <class T>
 void set_from_kwargs(T& options, const py::dict& kwargs, const std::vector<std::string>& extra) {
+  if (kwargs.empty()) return;  // simulate() passes none most of the time
   py::object self = py::cast(&options, py::return_value_policy::reference);
   std::string known;
   options_detail::NameLister lister{&known};

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "aerolpv/core/error.h"
+#include "aerolpv/core/json_number.h"
 #include "aerolpv/core/stopwatch.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/display_units.h"
@@ -65,7 +66,7 @@ nlohmann::json TrimmedSimulation::summary_json() const {
   j["first_clamped_table"] =
       s.first_clamped_table.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.first_clamped_table);
   j["trim_failures"] = s.trim_failures;
-  j["first_trim_failure_time_s"] = s.to_json()["first_trim_failure_time_s"];
+  j["first_trim_failure_time_s"] = json_number(s.first_trim_failure_time_s);
   j["trim"] = trim.to_json();
   j["samples"] = s.output_samples;
   j["wall_time_s"] = s.wall_time_s;

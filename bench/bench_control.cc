@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the 747 control study (issue 13): one 60 s nonlinear
 // closed-loop run with an LPV controller (target < 5 ms), and the whole study
 // without figures (target < 30 s; BM_ControlStudyWhole, one iteration).

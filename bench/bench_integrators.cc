@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Timing of the integrators on a 5-state toy ODE over 60 s (the size of a
 // B747 longitudinal run), and of simulate() with its segment and output
 // bookkeeping. The rhs is deliberately cheap, so the time shown is mostly

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the linearisation (AD Jacobians A, B at a point) and of the
 // modal analysis of A. Run: build/bench/aerolpv_bench --benchmark_filter=Linear
 #include <filesystem>

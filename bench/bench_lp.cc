@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the Function Substitution decomposition LPs
 // (aerolpv/qlpv/lp_decomposition.h): one per-point LP (decompose_point: the
 // closed form where the optimum is unique, else CLP; and CLP at every point)

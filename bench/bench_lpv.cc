@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LPV analysis and synthesis: the issue-12 reference cases and the nodal
 // H-infinity norm. Results in docs/performance.md ("LPV analysis and synthesis").
 #include <random>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the nonlinear model: one right-hand side (value; value and
 // full 5x8 Jacobian by AD) and a 60 s simulation of the paper's deflection 1.
 // Run: build/bench/aerolpv_bench --benchmark_filter=Model

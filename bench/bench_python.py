@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Python call overhead of the aerolpv package against the C++ numbers.
 
 Measures, at the paper's trim point (alpha 2.29 deg, 203 m/s, 7000 m):

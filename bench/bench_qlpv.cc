@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the quasi-LPV models: one right-hand side of each, a 60 s
 // simulation of each at the paper's trim point under deflection 1 (elevator
 // -0.5 deg from t = 2 s; DOPRI5, rtol 1e-8), the gridded Jacobian build and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Benchmarks of the paper's reproduction (studies/marcos_balas_2001/reproduction.h): the whole
 /// of Section 6 (every simulation, the trim map and the three Function

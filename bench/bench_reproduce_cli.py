@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Wall time of the whole `aerolpv reproduce --out DIR` (figures included).
 
 Usage:

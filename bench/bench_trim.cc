@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks of the trim: one trim cold and warm-started, the trim function
 // with its IFT derivatives (called at every right-hand side of the State
 // Transformation and Jacobian models), and a 100 x 100 trim map on 1 and 2

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Install rules of aerolpv and its CMake package, so that a downstream project
 # can do
 #

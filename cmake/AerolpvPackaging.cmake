@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Debian package, built by CPack from an existing build tree (nothing is
 # recompiled):
 #

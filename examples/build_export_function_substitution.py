@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Build the Function Substitution quasi-LPV model about a trim point, look at its
 decomposition functions f_i(z), and export it for MATLAB/LPVTools and JSON.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Simulate the nonlinear model and the quasi-LPV models for one of the paper's
 input deflections and compare them with the paper's error index (eqs. 34-35).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """A rate-bounded LPV output-feedback design from Python: the rotation example
 of Wu, Yang, Packard & Becker (1996), as in LPVTools' grid-synthesis tutorial.
 

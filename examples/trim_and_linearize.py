@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Trim the B747 at the paper's flight point, linearise there and look at the modes.
 
 Run:  /usr/bin/python3 examples/trim_and_linearize.py [--alpha 2.29 --speed 203 --altitude 7000] [--out DIR]

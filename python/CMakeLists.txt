@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Python package `aerolpv`: the pybind11 module `aerolpv._core` plus the
 # pure-Python files in python/aerolpv/, built against Debian's /usr/bin/python3
 # (which has numpy, scipy, matplotlib and pytest from the archive).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Configures and builds aerolpv (library, CLI, tests, benchmarks, Python
 # module) in build/. Extra arguments are passed to the CMake configure step.
 #

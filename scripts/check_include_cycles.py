@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Checks that no two folders of the library include each other, directly or
 through others: builds the folder graph from `#include "aerolpv/<folder>/..."`
 in include/aerolpv/<folder>/ and src/<folder>/, and from

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Check that an `aerolpv reproduce` report opens in a browser with every figure.
 
 Usage:

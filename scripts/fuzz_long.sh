@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Long fuzzing run (docs/reliability.md, "Fuzzing"): builds the libFuzzer
 # targets (clang, ASan + UBSan) in build-fuzz/ and runs each one in turn for
 # AEROLPV_FUZZ_SECONDS (default 600) at low priority, one at a time.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The main job, from a bare Debian 12 machine: installs what is needed, builds,
 # then reproduces Marcos & Balas (2001) end to end -- Figs. 1-8, Tables 3-4 and
 # a verdict on each of the paper's claims -- into out/paper/ (report.md,

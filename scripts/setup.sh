@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs every Debian package aerolpv needs to build, test and plot.
 # Idempotent: packages already installed are skipped; nothing is downloaded
 # from anywhere but Debian's archive.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Every test, from a bare Debian 12 machine: installs what is needed, builds
 # with warnings as errors, runs the C++ and Python tests through ctest.
 set -euo pipefail

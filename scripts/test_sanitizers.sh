@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Hardening build (docs/reliability.md): ONE clang build in build-asan/ with
 # AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -gline-tables-only, asserts and Eigen's
 # index checks on) of the library, the CLI, the C++ tests and the libFuzzer

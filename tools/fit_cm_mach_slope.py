@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Fits the CR-2144 Cm_M correction dCm(M, h) of the complete model (issue 14).
 
 The Hanke Cm_basic has no Mach dependence, so the model misses the Mach tuck

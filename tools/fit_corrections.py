@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Fit the optional CR-2144 corrections of the B747 aerodynamic model.
 
 Reads only repository files (data/b747/...) and writes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Pieces every aerolpv subcommand shares: the aircraft and aero options, the
 /// flight point, the interrupt flag, and the command registry used by main.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Command-line flags for any Options struct that describes its fields with
 /// `Serialize` (core/options_schema.h): one flag per field, named

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// aerolpv compare: simulate several models from the same trim on the same
 /// time grid and print the paper's error index J_1..J_5 and their sum of each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// aerolpv control-study: the 747 LPV flight-path and airspeed control study
 /// (studies/b747_lpv_control/study.h) into one directory: report.md,

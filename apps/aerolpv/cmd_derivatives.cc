@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv derivatives: trim in any straight-flight mode and print the
 // stability and control derivatives (linear/stability_derivatives.h).
 

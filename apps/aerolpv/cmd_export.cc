@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv export: build a gridded LPV model (Jacobian grid, State
 // Transformation on a grid, Function Substitution decomposition) and write it
 // for MATLAB/LPVTools (.mat) or Python (JSON/CSV), atomically. Layout:

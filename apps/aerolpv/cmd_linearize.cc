@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv linearize: trim in any mode, linearise exactly (AD), report
 // A, B, eigenvalues and the identified modes.
 

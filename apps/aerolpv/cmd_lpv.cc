@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv lpv-norm and lpv-synthesize: LPV analysis and synthesis on files.
 //   lpv-norm FILE          induced-L2 bound of an LPV system file or a model
 //                          export (lpv/lpv_norm.h)

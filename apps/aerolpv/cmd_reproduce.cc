@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// aerolpv reproduce: the whole of Marcos & Balas (2001), Section 6, into one
 /// directory: results.json (every number), timing.json, data/*.csv,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv simulate: trim at a flight point, apply input increments, integrate,
 // write the CSV (atomically) and optionally a one-line JSON summary.
 //

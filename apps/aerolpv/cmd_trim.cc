@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv trim: trim in any of the longitudinal modes and print the result.
 
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv trim-map: sweep a grid of (alpha, V, h) with the paper's trim, in
 // parallel, write the CSV (atomically) and optionally plot it.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv: command-line front end. Each subcommand lives in its own
 // cmd_<name>.cc; this file parses, dispatches and maps errors to exit codes:
 // 0 success, 1 the computation could not finish (e.g. interrupted), 2 bad

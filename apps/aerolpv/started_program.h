@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The CLI's names for the library's started program (io/started_program.h),
 /// which moved there so that the reproduction study can start its figure

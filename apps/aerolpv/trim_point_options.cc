@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "trim_point_options.h"
 
 #include <memory>

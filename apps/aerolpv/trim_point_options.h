@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The command-line options that say where to trim (any trim mode, speed or
 /// Mach), shared by `trim`, `linearize` and `derivatives`.

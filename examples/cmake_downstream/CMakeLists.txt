@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A project outside the aerolpv source tree that uses an installed aerolpv
 # through its CMake package (docs/installing.md):
 #

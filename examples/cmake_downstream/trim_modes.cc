@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Trims the B747 at the paper's point (alpha 2.29 deg, 203 m/s, 7000 m),
 // linearises there and prints the longitudinal modes -- with the installed
 // aerolpv library, found by find_package(aerolpv) (CMakeLists.txt beside).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """aerolpv: the Boeing 747-100/200 nonlinear longitudinal model of Marcos & Balas
 (2001), its trim, linearisation and quasi-LPV models, from Python.
 

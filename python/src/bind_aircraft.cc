@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv.Aircraft, its constants and limits, the aerodynamic options, the
 // loaders, and the model right-hand side and Jacobians (model/, linear/jacobian).
 

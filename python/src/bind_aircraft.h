@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The aircraft as the bindings hold it: a shared, immutable aerolpv::Aircraft
 /// (one copy of the tables for every model and thread), bound to Python as

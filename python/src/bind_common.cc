@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checked conversions between Python objects and the C++ types, the
 // exception classes, and json -> Python.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Helpers shared by the `aerolpv._core` bindings: checked conversion of
 /// Python objects (numpy arrays, lists, names) to the C++ types, with an

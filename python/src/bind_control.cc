@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Python binding of the 747 LPV flight-control study
 // (studies/b747_lpv_control/study.h): `aerolpv.control_study`.
 

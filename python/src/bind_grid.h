@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Numpy views of gridded data: per-point arrays stored with the flat index
 /// `p = i + n_alpha (j + n_speed k)` (alpha fastest, as in

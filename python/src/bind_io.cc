@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Output: export of the gridded quasi-LPV models (io/lpv_export.h,
 // io/mat_export.h) to MATLAB .mat, JSON and CSV.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Linearisation (linear/linearize.h) and modes (linear/modes.h).
 
 #include <complex>

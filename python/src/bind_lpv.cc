@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LTI systems (lti/), the SDP layer's summary (sdp/), and gridded LPV
 // analysis, synthesis and simulation (lpv/). Matrices are numpy arrays;
 // signals, states and parameters are named as in the C++.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Python classes for Options structs that describe their fields with
 // Serialize (core/options_schema.h): keyword construction that rejects
 // unknown names, one property per field (doc with unit and range), range

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The quasi-LPV area (qlpv/): the Function Substitution linear programs
 // (lp_decomposition.h), the eq. (31) form and the models by name.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulation (sim/simulator.h), input signals (sim/signals.h), models as
 // Python objects (model/dynamic_model.h), the simulation CSV
 // (io/simulation_csv.h) and the error index (analysis/error_index.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The simulation result as Python sees it (numpy arrays and the context
 /// needed to write the CLI's CSV), and the hook that builds a simulatable

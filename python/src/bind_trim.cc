@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Trim (trim/trim.h, trim_request.h), the trim functions of the State
 // Transformation model (trim/trim_functions.h) and the trim map
 // (trim/trim_map.h). Angles are in degrees at this boundary.

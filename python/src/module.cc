@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The compiled part of the `aerolpv` Python package: `aerolpv._core`.
 // One bind_<area>.cc per C++ area (Drake / Pinocchio style); the pure-Python
 // package (python/aerolpv/__init__.py) re-exports everything and adds plots.

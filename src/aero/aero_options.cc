@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/aero/aero_options.h"
 
 #include <fmt/format.h>

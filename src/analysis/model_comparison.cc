@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Several models on one time grid, compared by the error index
 /// (analysis/model_comparison.h).

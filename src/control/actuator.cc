@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // First-order actuators with position and rate limits (control/actuator.h).
 
 #include "aerolpv/control/actuator.h"

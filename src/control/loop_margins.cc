@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loop-at-a-time gain and phase margins at the plant inputs (control/loop_margins.h).
 
 #include "aerolpv/control/loop_margins.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Classical gain scheduling by balanced realizations (control/pointwise_scheduling.h).
 
 #include "aerolpv/control/pointwise_scheduling.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A sampled, interpolated gridded LPV controller (control/sampled_controller.h).
 
 #include "aerolpv/control/sampled_controller.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Markdown-to-HTML text of the generated reports (io/html_text.h).
 
 #include "aerolpv/io/html_text.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Starting a program with a pipe to its standard input (io/started_program.h).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/linear/breakpoint_report.h"
 
 #include <fmt/format.h>

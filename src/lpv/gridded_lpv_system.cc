@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/lpv/gridded_lpv_system.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: reading the entries of the LPV files (system files, synthesis
 // problems) with errors that name the entry, for lpv_system_file.cc and
 // synthesis_problem.cc.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "lmi_terms.h"
 
 #include <Eigen/Eigenvalues>

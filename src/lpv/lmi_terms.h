@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: the pieces every LPV LMI is built from -- parameter-dependent
 // matrix variables over a basis, and the vertices of the rate box.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Induced-L2 analysis of a gridded LPV system: nodal H-infinity norms and the
 // bounded-real-lemma upper bound, certified by eigenvalues.
 #include "aerolpv/core/json_number.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LPV simulation along a parameter trajectory, with multilinear
 // interpolation between grid nodes and counted grid / rate violations.
 #include "aerolpv/lpv/lpv_simulation.h"

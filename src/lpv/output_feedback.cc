@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Output-feedback LPV synthesis: the projected (elimination) LMIs in X(rho),
 // Y(rho) and gamma, then the controller at every node (and rate vertex) from
 // the linearising change of variables, then the closed-loop verification.

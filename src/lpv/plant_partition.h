@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: a plant node split into the d/u inputs and e/y outputs of the
 // synthesis problem, and the closed loop with a controller.
 #pragma once

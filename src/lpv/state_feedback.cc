@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // State-feedback LPV synthesis u = K(rho) x: LMIs in X(rho) = P(rho)^-1 and
 // W(rho) = K(rho) X(rho) (free at every node), then K = W X^-1 and the
 // closed-loop verification. docs/lpv.md states the LMIs.

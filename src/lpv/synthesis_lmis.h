@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: how gamma enters the synthesis LMIs. Stage 1 minimises gamma (a
 // variable); the back-off stage fixes gamma at (1 + backoff) gamma_opt and
 // the caller sets a conditioning objective.

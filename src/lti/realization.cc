@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lyapunov equations, balanced realizations and ZOH discretization
 // (lti/realization.h).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// trim -> model -> simulate -> summary (pipeline/trimmed_simulation.h).
 

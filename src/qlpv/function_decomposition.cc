@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/core/stopwatch.h"
 #include "aerolpv/qlpv/function_decomposition.h"
 

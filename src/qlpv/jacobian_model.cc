@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/jacobian_model.h"
 
 #include "aerolpv/core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The per-model export builders (qlpv/model_export.h): each quasi-LPV model
 // into the model-independent LpvExport schema of io/lpv_export.h.
 

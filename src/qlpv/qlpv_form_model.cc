@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/qlpv_form_model.h"
 
 #include <cmath>

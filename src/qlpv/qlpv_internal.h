@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal to src/qlpv: small helpers shared by the quasi-LPV models
 // (scheduling/non-scheduling splits, diagnostics, JSON numbers).
 #pragma once

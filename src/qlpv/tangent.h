@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal to src/qlpv: a one-direction forward-mode dual number over any
 // base scalar T (double or an Eigen AutoDiffScalar), used to take the exact
 // derivative dCD/dq of the drag build-up inside a templated right-hand side

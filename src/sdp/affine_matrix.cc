@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/sdp/affine_matrix.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Solves an LmiProblem with DSDP 5.8 and verifies the answer with Eigen.
 #include "aerolpv/core/stopwatch.h"
 #include "aerolpv/sdp/sdp_solver.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/sim/dopri5.h"
 
 #include <fmt/format.h>

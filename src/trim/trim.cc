@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/trim/trim.h"
 
 #include "aerolpv/model/display_units.h"

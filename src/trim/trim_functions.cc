@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/trim/trim_functions.h"
 
 #include <Eigen/LU>

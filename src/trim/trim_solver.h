@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal to src/trim: the Newton / Levenberg-Marquardt solver shared by
 // every trim mode (trim.cc), the trim functions (trim_functions.cc) and the
 // trim map (trim_map.cc). Not installed; the public API is include/aerolpv/trim.

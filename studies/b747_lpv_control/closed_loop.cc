@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The nonlinear closed loop of the 747 study (closed_loop.h).
 
 #include "b747_lpv_control/closed_loop.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Flying a controller of the study on the nonlinear 747: the sampled flight
 /// computer (control/sampled_controller.h, scheduled on the measured V and h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The design model of the 747 flight-control study (design_model.h).
 
 #include "b747_lpv_control/design_model.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The design model of the 747 flight-control study: the longitudinal
 /// Jacobian LPV model along trimmed level flight, scheduled on true airspeed

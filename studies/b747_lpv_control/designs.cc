@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The four controllers of the 747 study and their nodal checks (designs.h).
 
 #include "b747_lpv_control/designs.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The four controllers of the 747 study, designed on the same weighted
 /// interconnection (interconnection.h), and their checks at every node:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The weighted interconnection of the 747 study (interconnection.h).
 
 #include "b747_lpv_control/interconnection.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The weighted H-infinity interconnection of the 747 study: track commanded
 /// flight-path angle and airspeed with elevator and thrust, with integral

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The report directory of the 747 control study (study.h): data files,
 // results.json, timing.json, report.md and report.html from one document.
 

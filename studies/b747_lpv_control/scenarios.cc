@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The validation runs of the 747 study (scenarios.h).
 
 #include "b747_lpv_control/scenarios.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The nonlinear validation runs of the 747 study (closed_loop.h):
 ///

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 747 LPV flight-control study end to end (study.h).
 
 #include "b747_lpv_control/study.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The 747 LPV flight-control study end to end (`aerolpv control-study`,
 /// `aerolpv.control_study` in Python): the design model, its open-loop match

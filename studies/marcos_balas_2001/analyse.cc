@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The runs' records, the nonlinear responses and Tables 3 and 4
 /// (marcos_balas_2001/analyse.h).

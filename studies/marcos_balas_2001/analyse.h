@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 3 of the reproduction: the analysis of the runs. The planned runs
 /// and builds become the result's records; each nonlinear response gets its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The claim checks (marcos_balas_2001/claims.h).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 4 of the reproduction: a verdict on each claim of the paper (the
 /// list in the paper data), from the run's numbers only. The checks:

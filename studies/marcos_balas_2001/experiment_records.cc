@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The status and message of each experiment (marcos_balas_2001/analyse.h,
 /// record_experiments).

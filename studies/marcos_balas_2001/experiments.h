@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// What the reproduction of Marcos & Balas (2001) is made of: the experiment
 /// ids in report order and the three quasi-LPV model slots of Figs. 3-8 and

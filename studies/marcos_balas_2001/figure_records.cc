@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The figures' records: series, error index and events of Figs. 1-8, Fig.
 /// 1's shifted comparison and peaks, Fig. 2's acceptable band

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Having the reproduction's figures drawn (marcos_balas_2001/figures.h).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 6 of the reproduction: its figures, drawn by a plotting program
 /// outside the library (python3 -m aerolpv.plot report, matplotlib). The program is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Small helpers the steps of the reproduction share (plan, analyse,
 /// claims): names of deflections and trim points, number formats, row and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Checking the reproduction's settings (marcos_balas_2001/options.h) and
 /// the named model slots (marcos_balas_2001/experiments.h).

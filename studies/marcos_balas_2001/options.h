@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The settings of run_reproduction() (marcos_balas_2001/reproduction.h);
 /// the defaults are the paper's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Reading the paper's published numbers (marcos_balas_2001/paper_data.h).
 

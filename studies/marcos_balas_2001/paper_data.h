@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The published numbers and experiment definitions of Marcos & Balas (2001),
 /// read at run time from the data directory (`<data_dir>/paper/`):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The plan of the reproduction (marcos_balas_2001/plan.h).
 

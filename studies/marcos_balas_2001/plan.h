@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 1 of the reproduction: the plan. Which runs the selected experiments
 /// need (each nonlinear reference, each quasi-LPV slot and deflection, Table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The files of a reproduction and its report in Markdown and HTML
 /// (marcos_balas_2001/report.h), rendered from one document model

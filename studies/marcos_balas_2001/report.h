@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 5 of the reproduction (marcos_balas_2001/reproduction.h): its files,
 /// all written atomically (io/atomic_file.h) under one output directory:

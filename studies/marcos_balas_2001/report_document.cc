@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Markdown and HTML rendering of the report's document model
 /// (marcos_balas_2001/report_document.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A small document model for the reproduction's report: headings,
 /// paragraphs, bullet lists, tables, images and preformatted text, rendered

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The reproduction end to end (marcos_balas_2001/reproduction.h): plan,
 /// run, analyse, claims.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The whole of Marcos & Balas (2001), Section 6, run end to end: every
 /// figure's simulations, the trim map, Tables 3 and 4 and a verdict on each

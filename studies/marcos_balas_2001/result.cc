@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The names of the reproduction's statuses and verdicts, and run lookup
 /// (marcos_balas_2001/result.h).

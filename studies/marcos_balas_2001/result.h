@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// What run_reproduction() (marcos_balas_2001/reproduction.h) produces: the
 /// status of each experiment, each run and each model build, the figures'

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// results.json (ReproductionResult::results_json(), marcos_balas_2001/result.h):
 /// every number of the report, deterministic; non-finite numbers are null and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Running the reproduction's plan (marcos_balas_2001/run.h).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Step 2 of the reproduction: running the plan (marcos_balas_2001/plan.h).
 /// The trims (the paper's point, Fig. 1's conventional trims, the Table 2

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The reproduction's wall times (timing.json, the Timing section) and its
 /// one-line-per-item brief report (marcos_balas_2001/result.h). Nothing here

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The optional CR-2144 corrections (data/b747/corrections, tools/fit_corrections.py,
 // docs/data.md): they load, they are zero where documented, with them on the
 // C++ model matches the CR-2144 reference files within the documented fit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Running models on one grid and comparing them (analysis/model_comparison.h):
 /// the reference has no error index, State Transformation and Jacobian agree,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command-line interface, run as a user would: exit codes, one-line
 // errors, JSON fields, and no partial output file on failure.
 

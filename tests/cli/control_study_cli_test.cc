@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv control-study run as a user would, on a small grid: the report
 // directory and its verdicts, and one-line errors with exit code 2 and no
 // output directory for bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `aerolpv derivatives` and the trim-point options shared with trim and
 // linearize (--mode in linearize, --mach), run as a user would.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv lpv-norm and lpv-synthesize, run as a user would: published
 // bounds, the controller file read back and verified independently of the
 // run, one-line errors with exit code 2 and no partial output file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// `aerolpv reproduce` and `aerolpv compare` run as a user would: the whole
 /// paper into a temporary directory (all eight figures, both tables, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control building blocks against analytic results: Lyapunov equations,
 // balanced realizations, ZOH discretization, loop margins, actuator limits
 // and the sampled, interpolated LPV controller.

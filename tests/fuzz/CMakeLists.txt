@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets for every parser of outside input (docs/reliability.md).
 # Used when the top level is configured with -DAEROLPV_FUZZ=ON and clang:
 #

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: the aircraft description (aircraft.json) through
 // load_aircraft(). The loader reads from a directory, so the input is written
 // as <scratch>/aircraft.json next to links to the real tables

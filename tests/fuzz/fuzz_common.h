@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the libFuzzer targets (docs/reliability.md, "Fuzzing").
 //
 // Policy: an aerolpv::Error (DataError, InputError, OutputError) is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: parse_range (grid axes of the command line, trim/grid_range.h).
 // On success the values must be finite, strictly increasing and at most
 // kMaxRangePoints.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: parse_input_specs (the `--input` grammar, sim/signals.h).
 // Each line of the input is one spec. Relative csv: paths are relative to a
 // scratch directory holding a valid `series.csv` and a malformed `bad.csv`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The body shared by the LPV export reader targets (fuzz_lpv_export_json,
 // fuzz_lpv_mat): write the input to a scratch file, read it, and on success
 // check what a validated export promises: a grid, and one A, B, x_eq, u_eq

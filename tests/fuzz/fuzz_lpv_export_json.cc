@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: read_lpv_export_json (the JSON form of an LPV export, read
 // back by the Python package's read_lpv_export); checks in fuzz_lpv_export.h.
 #include "fuzz_lpv_export.h"

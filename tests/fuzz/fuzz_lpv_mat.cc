@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: read_lpv_mat (an LPV export as a MATLAB .mat file, parsed by
 // matio); checks in fuzz_lpv_export.h.
 #include "aerolpv/io/mat_export.h"

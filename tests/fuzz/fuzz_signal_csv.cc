@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: read_signal_csv (the time series of `--input CHANNEL=csv:FILE`).
 // The input is written to a scratch file and read back; on success the
 // signal is evaluated at and between its samples: inside the range of the

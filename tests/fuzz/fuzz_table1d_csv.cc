@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: parse_table1d_csv (the 1-D table CSV of data/b747/*/).
 // On success the table is looked up at and between its breakpoints and
 // beyond its ends: the value must lie within [min, max] of the data, with no

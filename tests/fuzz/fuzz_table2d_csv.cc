@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target: parse_table2d_csv (the 2-D table CSV of data/b747/*/), with
 // every (row, column) pair the aircraft loader asks for. On success the
 // table is looked up at and between its grid points and beyond its edges:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Export of the gridded quasi-LPV models (io/lpv_export.h, io/mat_export.h):
 // JSON and MAT round trips to the same numbers, the layout, the per-model
 // meaning of A/B/mask, atomic writes and the error messages.

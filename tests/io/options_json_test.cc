@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The option schema (core/options_schema.h, core/options_json.h) on the real
 // Options structs: JSON round trip, validation that names the field, unknown
 // keys and wrong types rejected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Dynamics against NASA CR-2144 (FC3-FC10, clean, flexible airplane): the
 // published short period and phugoid are built from the digitised
 // derivative-vs-Mach sheets (pp. 220-222) with the standard four-state

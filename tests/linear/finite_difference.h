@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Central finite differences of a right-hand side `f(x, u)`, for checking the
 /// AD Jacobians of the linear and quasi-LPV models (tests only: the library

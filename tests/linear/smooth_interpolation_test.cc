@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The monotone-cubic option of the tables (AeroOptions::interpolation) on the
 // real 747 data: Jacobians are free of breakpoint kinks (AD equals central
 // differences at a Mach breakpoint, where linear interpolation has a kink

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stability derivatives (linear/stability_derivatives.h): the AD values
 // against central differences of the full nonlinear model, the four-state
 // model against the model's own Jacobian, and the identities that tie the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LPV system files (lpv/lpv_system_file.h), basis texts (lpv/basis.h) and
 // synthesis problem files (lpv/synthesis_problem.h).
 

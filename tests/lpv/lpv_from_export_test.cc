@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aerolpv's exports as gridded LPV systems: matrices, names, grid and mask
 // carried over, including through a JSON file.
 #include "aerolpv/lpv/lpv_from_export.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LPV induced-L2 analysis against LPVTools' grid-analysis tutorial
 // (Peni & Seiler, ACC 2015) and the orderings every bound must respect.
 #include "aerolpv/lpv/lpv_norm.h"

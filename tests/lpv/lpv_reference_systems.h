@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The LPV systems of the published reference cases, built through the
 // library's own interconnection functions.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LPV synthesis against Wu, Yang, Packard & Becker (1996) as in LPVTools'
 // grid-synthesis tutorial, plus state feedback, an infeasible plant and the
 // regularity checks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/lti/hinf_norm.h"
 
 #include <cmath>

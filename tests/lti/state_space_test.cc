@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/lti/state_space.h"
 
 #include <cmath>

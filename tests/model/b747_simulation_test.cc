@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulations of the nonlinear B747 through the simulator: equilibrium at
 // trim, adaptive vs fixed-step agreement, clamped lookups reported.
 

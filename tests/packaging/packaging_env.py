@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What the packaging tests share: the paths ctest passes in the environment
 (tests/CMakeLists.txt) and the project version, read from the one place it is
 written, `project(aerolpv VERSION ...)` in the top-level CMakeLists.txt."""

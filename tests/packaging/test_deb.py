@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Debian package: cpack from the existing build tree (nothing is
 recompiled), then its metadata (dpkg-deb -I), its file list (dpkg-deb -c), and
 the programs unpacked into a temporary root (dpkg-deb -x) must run there with

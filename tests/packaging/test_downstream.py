@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """find_package(aerolpv): install the build tree into a temporary prefix,
 configure and build examples/cmake_downstream against it, and run it; it must
 find the installed data and give the same modes as `aerolpv linearize`."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """One version: `project(aerolpv VERSION ...)` is what the CLI, the Python
 package, the LPV exports (.mat, JSON, CSV) and the reproduction report print,
 and the version literal is written nowhere else in the sources."""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pipeline (pipeline/trimmed_simulation.h), the display table
 // (model/display_units.h) and the option schemas of SimulationOptions,
 // TrimOptions and ModelFactoryOptions (JSON, ranges, degrees, lists), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Property tests of the error index (analysis/error_index.h, Marcos & Balas
 // eqs. 34-35), on random runs: zero for identical runs; J1 (alpha) and J5
 // (q), scaled by the constant (pi/180)^2, are symmetric in the two runs;

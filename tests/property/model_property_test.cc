@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Property tests of the nonlinear model and its trim (rapidcheck):
 //  * the exact AD Jacobians equal central finite differences at random
 //    points of the flight envelope (both aero models);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generators shared by the property tests (tests/property/, rapidcheck).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Property tests of the quasi-LPV models (rapidcheck): at a random trim
 // point, every model that make_model() builds has the nonlinear model's
 // right-hand side: xdot ~ 0, the same as the nonlinear xdot.

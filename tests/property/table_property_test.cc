@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Property tests of the table lookups (tables/table.h): on random tables and
 // random points, 1-D linear and 2-D bilinear interpolation stay within the
 // convex hull [min, max] of the data exactly (no rounding allowance) and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Shared fixtures of the Python tests.
 
 The tests import the in-tree build (ctest sets PYTHONPATH=<build>/python and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Python API: loading, the model, trim modes, trim map, linearisation, modes,
 simulation results and reports."""
 import math

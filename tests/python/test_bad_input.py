@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Bad input from Python raises a Python exception with a clear message; it never
 crashes the interpreter (each case also runs in a subprocess to prove it)."""
 import math

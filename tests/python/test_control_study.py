@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """aerolpv.control_study from Python, on a small grid: the same results as the
 CLI's results.json, and InputError for bad input."""
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The three example scripts a new user runs first, each in a temporary directory."""
 import os
 import subprocess

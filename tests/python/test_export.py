@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Export of the gridded quasi-LPV models: every file reloads (scipy.io.loadmat,
 json, numpy CSV, our own readers; Octave in test_octave.py) to the numbers of the
 in-memory model, and writes are atomic."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The LPV bindings against the published reference cases (LPVTools' grid
 analysis and grid synthesis tutorials) and the LTI H-infinity norm against a
 frequency sweep computed here with numpy."""

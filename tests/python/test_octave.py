@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The MATLAB-side client, checked in GNU Octave with its control package:
 each exported model (`jacobian-grid`, `state`, `function`) loads, `ss` objects
 built at a few nodes have the eigenvalues aerolpv computes (`aerolpv

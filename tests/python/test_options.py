@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Options classes generated from the C++ schemas (SimulationOptions,
 ModelFactoryOptions with its grids, TrimOptions): keyword construction, units
 (degrees at the boundary, SI inside), ranges, dict and repr, and that

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """aerolpv.plot returns matplotlib Figures (Agg) that save to PNG."""
 import numpy as np
 import pytest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`python3 -m aerolpv.plot SUBCOMMAND`: each subcommand the CLI and users run
 draws its figure(s) from a small input written here (trim-map, states,
 decomposition, control-study; report is in test_plot_report.py), at the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`python3 -m aerolpv.plot report DIR` (aerolpv.plot.report, what `aerolpv
 reproduce` runs): one process draws a report's figures (in parallel by forked
 workers) from results.json and the CSVs, waits for 'go' when asked, and

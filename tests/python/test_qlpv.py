@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The three quasi-LPV builders from Python, and the paper's claims they reproduce."""
 import math
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Independent cross-checks against scipy.
 
 1. The package's right-hand side `Aircraft.derivatives`, integrated by

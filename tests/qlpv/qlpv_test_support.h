@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Shared helpers of the quasi-LPV tests: the paper's trim point, scaled
 /// right-hand-side comparisons, random points near the trim map.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Time responses of every quasi-LPV model against the nonlinear model at the
 // paper's trim point (Marcos & Balas 2001, Table 1 inputs). The measured
 // numbers are printed (and quoted in docs/qlpv.md); the bounds are about 1.5x

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs the aerolpv CLI on one example of each bad-input class and prints a
 # Markdown table (class, command, what the CLI prints, exit code, files left)
 # for docs/reliability.md. Usage: tests/reliability/bad_input_table.sh [path/to/aerolpv]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running the aerolpv CLI as a child process from the reliability tests:
 // argument vector (no shell), captured stdout/stderr, extra environment,
 // signals, and a deadline so that a hung child fails the test instead of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Determinism: the same CLI command gives bit-identical output files across
 // runs, and (for the OpenMP-parallel trim-map) across thread counts.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Inputs found or tried by the libFuzzer targets (tests/fuzz/), kept inline:
 // each must give the documented aerolpv::Error (or succeed), never a crash,
 // a hang or another exception type. docs/reliability.md has the fuzz runs.

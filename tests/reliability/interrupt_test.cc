@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // No data lost, no partial file: a long CLI run interrupted by SIGINT or
 // SIGTERM stops with a message and exit code 130 and leaves neither the
 // output file nor a temporary (<out>.tmp-*); after SIGKILL the output file

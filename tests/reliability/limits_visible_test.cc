@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Limits of validity are visible: lookups outside the data, a collapsing
 // step, a trim outside the limits and an infeasible decomposition LP are
 // counted and reported (summary fields, JSON, messages), never silent.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Regression tests of the bugs found by the hardening work (sanitizers,
 // fuzzing, property tests, bad-input runs; docs/reliability.md, "Bugs
 // found"). Each failed on the code before its fix. The comments describe

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Solves an SDPA sparse file (.dat-s) with cvxopt's solvers.sdp and prints
 the optimal objective and the status: the second solver of the SDP tests.
 

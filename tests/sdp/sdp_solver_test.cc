@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SDP layer against closed-form optima, a second solver (csdp on the
 // SDPA export) and infeasible / unbounded problems.
 #include "aerolpv/sdp/sdp_solver.h"

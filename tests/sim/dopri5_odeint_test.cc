@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cross-check of aerolpv::Dopri5 against Boost.Odeint's runge_kutta_dopri5.
 
 #include <array>

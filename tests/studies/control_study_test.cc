@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 747 LPV flight-control study (studies/b747_lpv_control): every
 // controller's closed loop checked at every node independently of the
 // study's own checks (eigenvalues of the loop assembled here; the H-infinity

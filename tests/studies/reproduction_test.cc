@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The reproduction study (studies/marcos_balas_2001: reproduction.h,
 /// paper_data.h, report.h): the paper data is read from the data directory,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "test_utilities/b747.h"
 
 #include "aerolpv/aircraft/aircraft_loader.h"

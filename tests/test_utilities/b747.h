@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The built-in B747 loaded once for all tests, from the repository's data/.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The central finite difference of the equations of motion, shared by the
 /// Jacobian tests (tests/model, tests/property).

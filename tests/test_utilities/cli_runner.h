@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the aerolpv CLI (AEROLPV_CLI_PATH) through the shell as a user
 // would, capturing exit code, stdout and stderr; and a per-process scratch
 // directory for the files the tests write. The one CLI-runner helper of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Readers of the CR-2144 validation data in data/b747/cr2144 (tests only):
 /// the Table IX-3 clean flight conditions and the digitised derivative-vs-Mach

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every acceptable trim is an equilibrium: the scaled residual is below 1e-9
 // at every acceptable point of the 7000 m map, and 60 s of simulation of the
 // nonlinear model from about 20 of them, with no input, stays put.

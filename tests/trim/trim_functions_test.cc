@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Trim functions of the State Transformation model: w_eq(z), u_eq(z) and
 // their derivatives by the implicit-function theorem.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trim map: the default grid at the paper's three altitudes, determinism
 // across thread counts, input checking, cancellation, CSV and JSON.
 #include <atomic>

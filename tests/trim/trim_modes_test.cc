@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The alpha-free trim modes (conventional, climb, pull-up/push-over), their
 // agreement with the paper mode, and the TrimRequest dispatcher.
 #include <cmath>

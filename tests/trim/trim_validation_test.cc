@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Validation against NASA CR-2144 Table IX-3 (FC3-FC10, clean): the
 // conventional trim (level flight, elevator 0, stabilizer free) at each
 // published flight condition and weight, with the reduced and the complete

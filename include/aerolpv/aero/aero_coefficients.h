@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The aerodynamic coefficient build-up of the B747 (Hanke CR-114494 tables),
 /// written once and templated on the scalar type.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Which aerodynamic model to evaluate: the paper's reduced set (eqs. 23-26)
 /// or the complete Hanke build-up, and which CR-2144 corrections to apply.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The immutable description of one aircraft: constants (geometry, mass,
 /// propulsion, limits) and aerodynamic tables, loaded once from the data files

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Loading an aircraft (description JSON plus tables) from a data directory,
 /// and finding the built-in Boeing 747 data with no configuration.

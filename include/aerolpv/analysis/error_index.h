@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The error index of Marcos & Balas (2001), eqs. (34)-(35): how far a
 /// quasi-LPV run is from the nonlinear run, state by state.

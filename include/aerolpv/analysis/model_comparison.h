@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Running several models on the same time grid and comparing each with a
 /// reference run by the paper's error index (analysis/error_index.h): the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// International Standard Atmosphere (ISO 2533 / US Standard Atmosphere 1976
 /// below 32 km): temperature, pressure, density and speed of sound at a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// First-order actuators with position and rate limits (an elevator servo,
 /// an engine's thrust response): the nonlinear law used in simulation and the

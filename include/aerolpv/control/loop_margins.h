@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Classical stability margins of a feedback loop, one loop at a time, at the
 /// plant inputs: the loop is broken at input `i` with every other loop

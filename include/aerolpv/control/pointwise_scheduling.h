@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Classical gain scheduling of independently designed LTI controllers: one
 /// controller per grid node, put into a common kind of realization so that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A gridded LPV controller implemented as a flight computer would run it:
 /// sampled at a fixed period, each node's realization discretized once by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// One table of names per enum, from which its `to_string`, its parser (with
 /// the allowed names in the error), the CLI's choices and the option schema's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The exception types aerolpv throws for bad input or bad data.
 ///

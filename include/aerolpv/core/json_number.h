@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Numbers in JSON output: a finite double is a number, NaN or infinity is
 /// null, so that a non-finite value is never printed as if it were a result

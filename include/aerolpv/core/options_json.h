@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// JSON in and out for any Options struct that describes its fields with
 /// `Serialize` (core/options_schema.h). Reading checks each value's type and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// One description of an Options struct's fields — name, unit, allowed
 /// range and doc — from which the CLI flags (apps/aerolpv/cli_options.h), the

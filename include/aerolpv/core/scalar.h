@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The scalar types aerolpv is templated on, and the math shim that lets model
 /// code call `sin`, `atan`, `pow`, ... unqualified for every one of them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Elapsed wall-clock time of a piece of work, for the time fields of the
 /// Summaries and timing reports.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Unit conversion constants. aerolpv computes in SI units and radians; these
 /// constants convert at the boundaries (data files in their source units, the

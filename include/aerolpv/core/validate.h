@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Argument checks that throw `InputError` with the argument's name, its value
 /// and the allowed range, so the user knows what to fix.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Output files written atomically: the content goes to a temporary file in
 /// the same directory, renamed over the target only when complete, so an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The small Markdown-to-HTML text conversion of the generated reports
 /// (`reproduce`, `control-study`): HTML escaping and the inline subset

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Export of the gridded quasi-LPV models: the Jacobian grid
 /// (qlpv/gridded_lpv_model.h), the State Transformation model evaluated on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// MATLAB `.mat` files of an LpvExport (io/lpv_export.h), through matio: v5
 /// (compressed, what MATLAB, Octave and scipy.io.loadmat read) or v7.3

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// MATLAB `.mat` files through matio, for any writer in aerolpv: named
 /// double and logical arrays, text and cell arrays of text, written to a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The CSV form of a simulation: one row per output sample with the five
 /// states, the absolute inputs and derived quantities, in user units (deg,

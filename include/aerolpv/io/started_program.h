@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A program started early that waits on its standard input for the word to
 /// go on: `aerolpv reproduce` starts the figure script before the

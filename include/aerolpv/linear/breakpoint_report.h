@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// How a linearisation says that it sits on a table breakpoint (tables/table.h,
 /// `BreakpointHit`): a line for the text reports and an array for the JSON.

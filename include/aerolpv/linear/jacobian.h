@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Exact Jacobians of the nonlinear model by forward-mode automatic
 /// differentiation of the same templated equations that give the values.

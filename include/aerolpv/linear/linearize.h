@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// First-order Taylor expansion of the nonlinear B747 model at any point, and
 /// the linear model at a paper-mode trim: `A`, `B`, the operating point, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Eigen-decomposition of the longitudinal state matrix `A` and identification
 /// of the three longitudinal modes: short period, phugoid and height mode,

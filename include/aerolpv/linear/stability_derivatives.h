@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Stability and control derivatives of the nonlinear B747 model at a point
 /// (normally a trim of any mode): non-dimensional CL, CD, Cm derivatives in

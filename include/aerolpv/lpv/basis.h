@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Basis functions for parameter-dependent matrices,
 ///

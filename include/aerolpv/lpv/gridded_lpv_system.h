@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A gridded LPV system: named scheduling parameters with units, ranges and
 /// rate bounds, a rectangular grid (optionally masked, since an acceptable

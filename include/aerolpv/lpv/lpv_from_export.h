@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// aerolpv's own quasi-LPV exports (io/lpv_export.h: `jacobian-grid`,
 /// `state`, `function`, from `.mat` or JSON) as gridded LPV systems, so that

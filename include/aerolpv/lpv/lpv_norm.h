@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Induced-L2 analysis of a gridded LPV system (LPVTools' `lpvnorm`):
 ///

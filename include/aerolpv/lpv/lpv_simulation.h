@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Time simulation of a gridded LPV system along a parameter trajectory
 /// (LPVTools' `lpvlsim`): the system is interpolated multilinearly between

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Gain-scheduled controller synthesis on gridded LPV plants, minimising the
 /// induced L2 norm from the disturbances to the errors:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Gridded LPV systems (lpv/gridded_lpv_system.h) as files: JSON for Python
 /// and people, `.mat` for MATLAB/Octave (LPVTools' pgrid/pss can be built

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// An LPV synthesis described in a JSON file, for `aerolpv lpv-synthesize`
 /// and `aerolpv.read_synthesis_problem`: the plant (a file or inline), rate

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Frequency-domain analysis of an LTI system: poles with damping and natural
 /// frequency, the frequency response, and the H-infinity norm with its peak

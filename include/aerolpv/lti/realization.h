@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Realizations of LTI systems that are needed to schedule or implement a
 /// controller: Lyapunov equations and Gramians, the balanced realization

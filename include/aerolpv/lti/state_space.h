@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Continuous-time LTI state-space systems with named states, inputs and
 /// outputs, and the interconnections used to build a weighted generalized

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// How the states and inputs are shown to people: one table of names with
 /// their unit (`alpha_deg`), the unit, and the factor from SI. Every front

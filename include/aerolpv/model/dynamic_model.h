@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The interface every simulated model implements: the nonlinear aircraft, the
 /// eq. (31) quasi-LPV form, and the Jacobian, State Transformation and Function

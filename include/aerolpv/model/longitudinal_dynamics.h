@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The nonlinear longitudinal equations of motion of the B747 (Marcos & Balas
 /// 2001, eqs. 14-22), written once and templated on the scalar type, so that

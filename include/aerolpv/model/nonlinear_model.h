@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The nonlinear B747 longitudinal model as a simulatable DynamicModel: the
 /// aircraft data (shared, immutable) plus the aerodynamic options.

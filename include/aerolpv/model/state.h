@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Named states and inputs of the longitudinal model, with their units.
 ///

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The one path from a flight point to a simulated, summarised run: trim
 /// there (paper mode), check the trim, build the model by name at that trim,

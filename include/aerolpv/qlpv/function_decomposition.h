@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The Function Substitution decomposition over an envelope grid (Marcos &
 /// Balas 2001, eqs. 12-13 and 33): writing a vector function `F(eta_z)` with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The Function Substitution quasi-LPV model (Marcos & Balas 2001, eqs. 8-13
 /// and 33) of the B747 longitudinal motion (`name() == "function"`): one trim

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A gridded Jacobian LPV model, the LPVTools way: paper-mode trims and AD
 /// linearisations `A, B, x_eq, u_eq` precomputed on a rectangular

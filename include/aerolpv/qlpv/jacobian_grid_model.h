@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The gridded Jacobian LPV model, the LPVTools way (`name() == "jacobian-grid"`):
 /// trims and linearisations precomputed on an (alpha, V, h) grid

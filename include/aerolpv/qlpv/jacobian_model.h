@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The Jacobian quasi-LPV model the paper's way (Marcos & Balas 2001,
 /// Section 5.1): at every right-hand-side evaluation, re-trim at the current

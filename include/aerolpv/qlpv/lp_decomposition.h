@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The linear programs of the Function Substitution decomposition (Marcos &
 /// Balas, eq. 13/33): writing one row `F_r(eta)` of a vector function with

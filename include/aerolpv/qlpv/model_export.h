@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The per-model export builders: each quasi-LPV model of qlpv/ (the gridded
 /// Jacobian, State Transformation and Function Substitution models) into the

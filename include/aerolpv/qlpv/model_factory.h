@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Builds any simulatable model by name, for the CLI (`aerolpv simulate
 /// --model NAME ...`) and the Python bindings: `nonlinear`, `qlpv-form`,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The quasi-LPV form of the B747 longitudinal model (Marcos & Balas 2001,
 /// eq. 31): the nonlinear equations of motion with the two approximations

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A rectangular grid over the scheduling variables `z = [alpha, V, h]` and
 /// multilinear (trilinear) interpolation on it, shared by the gridded

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The State Transformation quasi-LPV model (Shamma & Cloutier; Marcos &
 /// Balas 2001, eq. 7) of the B747 longitudinal motion (`name() == "state"`).

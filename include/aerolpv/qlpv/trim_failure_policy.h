@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// What the re-trimming quasi-LPV models (Jacobian, gridded Jacobian, State
 /// Transformation) do when the trim at the current scheduling point fails:

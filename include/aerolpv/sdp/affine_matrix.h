@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Matrix expressions affine in the decision variables of an SDP:
 ///

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// A semidefinite program written as linear matrix inequalities:
 ///

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Solves an LmiProblem (sdp/lmi_problem.h) with DSDP 5.8 (Benson & Ye's
 /// dual-scaling interior-point method, Debian's libdsdp) and checks the

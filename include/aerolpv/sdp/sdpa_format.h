@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Writes an LmiProblem in the SDPA sparse format (`.dat-s`), the exchange
 /// format read by CSDP, SDPA, SDPT3 and SeDuMi, so that any problem aerolpv

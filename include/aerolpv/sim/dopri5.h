@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Adaptive Dormand-Prince 5(4) integrator (DOPRI5) with error control, PI or
 /// standard step-size controller, Hairer's initial step selection, FSAL and

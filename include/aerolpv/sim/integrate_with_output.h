@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The integration loop shared by the steppers (sim/dopri5.h, sim/rk4.h):
 /// step from t0 to t1 and report the state at requested output times, exact

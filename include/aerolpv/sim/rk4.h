@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Fixed-step classic 4th-order Runge-Kutta integrator (RK4) on fixed-size
 /// Eigen vectors, with the same interface style as Dopri5.

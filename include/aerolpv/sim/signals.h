@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Input signals for a simulation: increments added to the trim controls, one
 /// list of signals per control channel (elevator, stabilizer, thrust), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Time simulation of a DynamicModel from a trim point under input signals:
 /// options, result, summary and the `simulate` entry point.

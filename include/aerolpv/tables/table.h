@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Lookup tables of aircraft data: 1-D and 2-D interpolation, linear
 /// (the default, as the source data, JSBSim and the paper use it) or monotone

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Reading lookup tables from the project's CSV format, with validation.
 ///

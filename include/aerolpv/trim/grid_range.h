@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Parsing grid axes for the command line (`--alpha -2:12:0.1`,
 /// `--speed 120:300:1`, `--altitude 7000` or `--altitude 7000,9000,10000`).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The trim point of Marcos & Balas (2001), written once: level flight at
 /// alpha 2.29 deg, V 203 m/s, h 7000 m (the paper's Table 2, first row; the

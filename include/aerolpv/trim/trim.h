@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Trim of the nonlinear model: find the controls (and, in some modes, the
 /// angle of attack) that make the aircraft an equilibrium.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The trim functions of the State Transformation quasi-LPV model (Marcos &
 /// Balas, Section 5.2, after Shamma & Cloutier): for the scheduling state

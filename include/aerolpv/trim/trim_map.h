@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The trim map: the paper-mode trim (level flight at a given alpha, V, h) over
 /// a grid, with the reason each point is or is not an acceptable trim (Marcos

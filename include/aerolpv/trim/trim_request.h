@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// One entry point for every trim mode, for the command line and Python: a
 /// `TrimRequest` (the mode and its flight condition) in, a `TrimResult` out,

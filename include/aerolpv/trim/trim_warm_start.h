@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /// @file
 /// The warm start of a model that re-trims along a run (the Jacobian and
 /// State Transformation quasi-LPV models): the controls of the last

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Plots of aerolpv results with matplotlib (Agg; no display needed), and the
 figures the command line draws (``python3 -m aerolpv.plot SUBCOMMAND``).
 

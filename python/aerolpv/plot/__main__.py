@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The command line of the figures: ``python3 -m aerolpv.plot SUBCOMMAND ...``,
 which the aerolpv CLI runs (reproduce, trim-map --plot, control-study).
 

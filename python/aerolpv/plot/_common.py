@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What every figure of :mod:`aerolpv.plot` shares: a new Agg figure (no pyplot
 state), saving a PNG or JSON atomically, reading the CSV files aerolpv writes,
 and the cell edges of a grid for ``pcolormesh``."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The figures of ``aerolpv control-study DIR`` (and ``aerolpv.control_study(...,
 figures=True)``): reads DIR/data/*.csv and writes
 DIR/figures/{envelope,nodal_margins,climb,descent,regulation}.png."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Function Substitution coefficients f_i(z) of F_r(eta_z) = f_alpha eta_alpha
 + f_V eta_V + f_h eta_h: over (alpha, V) at one altitude from a
 ``FunctionDecomposition`` (:func:`decomposition`), or as slices through the trim

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The figures of an ``aerolpv reproduce`` output directory (``python3 -m
 aerolpv.plot report DIR``).
 

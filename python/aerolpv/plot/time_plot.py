@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Time histories: the paper's five state panels (alpha, q, V, theta, h) and the
 three inputs of one or several simulations, from ``aerolpv.SimulationResult``
 objects or from the simulation CSVs the CLI writes (:class:`CsvRun`)."""

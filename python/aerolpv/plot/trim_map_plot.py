@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The trim map in the (V, alpha) plane at one altitude, each cell coloured by
 the primary reason its trim is or is not acceptable (Marcos & Balas 2001,
 Fig. 2), with the paper's Table 2 trim points marked: from an

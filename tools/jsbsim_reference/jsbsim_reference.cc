@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -338,6 +339,27 @@ void add_subtrees(JSBSim::FGFDMExec& fdm, const std::vector<std::string>& roots,
     cells.emplace_back(name, fmt(node->getDoubleValue()));
 }
 
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Wall-clock and thread CPU time of one timed section.
+struct Span {
+  double wall = 0, cpu = 0;
+};
+
+template <class F>
+Span measure(F&& f) {
+  const double c0 = thread_cpu_s();
+  const auto t0 = Clock::now();
+  f();
+  const auto t1 = Clock::now();
+  const double c1 = thread_cpu_s();
+  return {std::chrono::duration<double>(t1 - t0).count(), c1 - c0};
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   size_t n = v.size();
@@ -350,9 +372,10 @@ struct TrimResult {
   std::vector<double> times_s;
 };
 
-// Cold trim: IC, RunIC, engines running, FGTrim tLongitudinal from its own
-// mid-range start. Only DoTrim is timed.
-bool trim_once(JSBSim::FGFDMExec& fdm, const Point& p, double* seconds) {
+// Trim: IC, RunIC, engines running, FGTrim tLongitudinal from its own
+// mid-range start. Only DoTrim is timed (a cold trim when the model is freshly
+// loaded, as in the timing loop).
+bool trim_once(JSBSim::FGFDMExec& fdm, const Point& p, Span* span) {
   configure(fdm);
   set_fuel(fdm, p.fuel_fraction);
   fdm.SetPropertyValue("fcs/elevator-cmd-norm", 0);
@@ -361,10 +384,9 @@ bool trim_once(JSBSim::FGFDMExec& fdm, const Point& p, double* seconds) {
   if (!fdm.RunIC()) return false;
   start_engines(fdm);
   JSBSim::FGTrim trim(&fdm, JSBSim::tLongitudinal);
-  auto t0 = Clock::now();
-  bool ok = trim.DoTrim();
-  auto t1 = Clock::now();
-  if (seconds) *seconds = std::chrono::duration<double>(t1 - t0).count();
+  bool ok = false;
+  Span sp = measure([&] { ok = trim.DoTrim(); });
+  if (span) *span = sp;
   return ok;
 }
 
@@ -374,8 +396,8 @@ struct StepRow {
 };
 
 // 60 s (or window_s) from the current (trimmed) state with an elevator step at
-// t = 1 s. Returns the wall time of the loop (in-memory sampling included).
-double step_run(JSBSim::FGFDMExec& fdm, const Point& p, double dcmd, const Options& o,
+// t = 1 s. Returns the time of the loop (in-memory sampling included).
+Span step_run(JSBSim::FGFDMExec& fdm, const Point& p, double dcmd, const Options& o,
                 std::vector<StepRow>* rows) {
   const double dt = o.dt;
   const double cmd0 = prop(fdm, "fcs/elevator-cmd-norm");
@@ -401,16 +423,15 @@ double step_run(JSBSim::FGFDMExec& fdm, const Point& p, double dcmd, const Optio
     for (auto* e : eng) r.thrust.push_back(e->GetThrust());
     rows->push_back(std::move(r));
   };
-  auto t0 = Clock::now();
-  sample(0.0);
-  for (long n = 1; n <= n_steps; ++n) {
-    const double t = static_cast<double>(n) * dt;
-    fdm.SetPropertyValue("fcs/elevator-cmd-norm", t >= 1.0 - 1e-9 ? cmd0 + dcmd : cmd0);
-    fdm.Run();
-    if (n % (n <= n_early ? stride : stride_late) == 0) sample(t);
-  }
-  auto t1 = Clock::now();
-  return std::chrono::duration<double>(t1 - t0).count();
+  return measure([&] {
+    sample(0.0);
+    for (long n = 1; n <= n_steps; ++n) {
+      const double t = static_cast<double>(n) * dt;
+      fdm.SetPropertyValue("fcs/elevator-cmd-norm", t >= 1.0 - 1e-9 ? cmd0 + dcmd : cmd0);
+      fdm.Run();
+      if (n % (n <= n_early ? stride : stride_late) == 0) sample(t);
+    }
+  });
 }
 
 void write_step(const fs::path& file, const std::vector<StepRow>& rows, unsigned ne) {
@@ -462,18 +483,25 @@ double evaluate(JSBSim::FGFDMExec& fdm, const State& s) {
   return change;
 }
 
+void timing_row(Csv& csv, const std::string& what, const std::string& point,
+                const std::vector<Span>& spans, bool ok) {
+  std::vector<double> wall, cpu;
+  for (const auto& sp : spans) {
+    wall.push_back(sp.wall);
+    cpu.push_back(sp.cpu);
+  }
+  csv.row({{"what", what}, {"point", point}, {"reps", std::to_string(spans.size())},
+           {"median_s", fmt(median(wall))},
+           {"min_s", fmt(*std::min_element(wall.begin(), wall.end()))},
+           {"max_s", fmt(*std::max_element(wall.begin(), wall.end()))},
+           {"cpu_median_s", fmt(median(cpu))},
+           {"cpu_min_s", fmt(*std::min_element(cpu.begin(), cpu.end()))},
+           {"ok", ok ? "1" : "0"}});
+}
+
 void run_aircraft(const Options& o, const std::string& name, const std::vector<Point>& pts) {
   fs::path dir = o.out / name;
   fs::create_directories(dir);
-
-  // Load time (median of 5 fresh loads).
-  std::vector<double> load_times;
-  for (int r = 0; r < 5; ++r) {
-    auto t0 = Clock::now();
-    auto f = load(o, name);
-    load_times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  auto fdm = load(o, name);
 
   std::ofstream zero_list(dir / "zero_columns.csv");
   zero_list << "file,column\n";
@@ -481,32 +509,47 @@ void run_aircraft(const Options& o, const std::string& name, const std::vector<P
   Csv point_csv(dir / "points.csv", true, &zero_list);
   Csv timing_csv(dir / "timing.csv");
   Csv steps_csv(dir / "steps.csv");
-  timing_csv.row({{"what", "load"}, {"point", ""}, {"reps", "5"},
-                  {"median_s", fmt(median(load_times))},
-                  {"min_s", fmt(*std::min_element(load_times.begin(), load_times.end()))},
-                  {"max_s", fmt(*std::max_element(load_times.begin(), load_times.end()))},
-                  {"ok", "1"}});
+
+  // Load time: fresh FGFDMExec and LoadModel (parsing every XML file).
+  std::vector<Span> load_spans;
+  std::unique_ptr<JSBSim::FGFDMExec> fdm;
+  for (int r = 0; r < 11; ++r) load_spans.push_back(measure([&] { fdm = load(o, name); }));
+  timing_row(timing_csv, "load", "", load_spans, true);
   const unsigned ne = static_cast<unsigned>(fdm->GetPropulsion()->GetNumEngines());
+  const bool verbose = std::getenv("JSBSIM_REFERENCE_VERBOSE") != nullptr;
 
   for (const auto& p : pts) {
-    // Cold-trim timing: trim_reps trims from the same start.
-    std::vector<double> times;
     bool ok = true;
     double alpha_spread = 0, alpha_first = NAN;
-    for (int r = 0; r < o.trim_reps; ++r) {
-      double s = 0;
-      bool okr = trim_once(*fdm, p, &s);
+    auto check = [&](bool okr, int r) {
       ok = ok && okr;
-      times.push_back(s);
       double a = prop(*fdm, "aero/alpha-rad");
       if (r == 0) alpha_first = a;
       alpha_spread = std::max(alpha_spread, std::fabs(a - alpha_first));
+    };
+    // Cold trim: each repetition on a freshly loaded model (nothing carried
+    // over from an earlier trim: engine spool state, FCS, integrator history).
+    std::vector<Span> cold;
+    for (int r = 0; r < o.trim_reps; ++r) {
+      fdm = load(o, name);
+      Span sp;
+      bool okr = trim_once(*fdm, p, &sp);
+      cold.push_back(sp);
+      check(okr, r);
+      if (verbose) std::cerr << "  cold trim " << r << ": " << sp.wall * 1e3 << " ms\n";
     }
-    timing_csv.row({{"what", "trim_cold"}, {"point", p.name},
-                    {"reps", std::to_string(o.trim_reps)}, {"median_s", fmt(median(times))},
-                    {"min_s", fmt(*std::min_element(times.begin(), times.end()))},
-                    {"max_s", fmt(*std::max_element(times.begin(), times.end()))},
-                    {"ok", ok ? "1" : "0"}});
+    // FGTrim restarted on the same model (the usual way a JSBSim user trims
+    // again): the engines start from the previous trim's spool state.
+    std::vector<Span> again;
+    for (int r = 0; r < o.trim_reps; ++r) {
+      Span sp;
+      bool okr = trim_once(*fdm, p, &sp);
+      again.push_back(sp);
+      check(okr, r + 1);
+    }
+    timing_row(timing_csv, "trim_cold", p.name, cold, ok);
+    timing_row(timing_csv, "trim_same_model", p.name, again, ok);
+
     // The trimmed state (the last repetition; all repetitions agree to
     // alpha_spread).
     auto cells = std::vector<std::pair<std::string, std::string>>{
@@ -543,49 +586,41 @@ void run_aircraft(const Options& o, const std::string& name, const std::vector<P
                    {"window_s", fmt(p.window_s)}, {"dt_s", fmt(o.dt)},
                    {"elevator_pos_rad_before", fmt(de)}});
 
-    // Step runs: run_reps timed runs, each from a fresh trim; the last is
-    // written.
-    std::vector<double> run_times;
+    // Step runs, each from a new trim on the same model; the last is written.
+    std::vector<Span> sampled, bare, hold;
     std::vector<StepRow> rows;
     for (int r = 0; r < o.run_reps; ++r) {
-      if (r > 0) trim_once(*fdm, p, nullptr);
+      trim_once(*fdm, p, nullptr);
       rows.clear();
-      run_times.push_back(step_run(*fdm, p, dcmd, o, &rows));
+      sampled.push_back(step_run(*fdm, p, dcmd, o, &rows));
     }
-    // A run with no sampling at all, for the pure integration time.
-    std::vector<double> bare_times;
+    write_step(dir / ("step_" + p.name + ".csv"), rows, ne);
+    // The same with no sampling (pure JSBSim time).
     for (int r = 0; r < o.run_reps; ++r) {
       trim_once(*fdm, p, nullptr);
-      bare_times.push_back(step_run(*fdm, p, dcmd, o, nullptr));
+      bare.push_back(step_run(*fdm, p, dcmd, o, nullptr));
     }
-    // The speed reference of issue 23 section 5: 60 s at the trim, no step,
-    // no sampling (the same for every aircraft, the F-16 included).
-    std::vector<double> hold_times;
-    Point hold = p;
-    hold.window_s = 60.0;
+    // The speed reference of issue 23 section 5: 60 s from the trim, no
+    // step, no sampling (the same for every aircraft, the F-16 included).
+    Point held = p;
+    held.window_s = 60.0;
     for (int r = 0; r < o.run_reps; ++r) {
-      trim_once(*fdm, hold, nullptr);
-      hold_times.push_back(step_run(*fdm, hold, 0.0, o, nullptr));
+      trim_once(*fdm, held, nullptr);
+      hold.push_back(step_run(*fdm, held, 0.0, o, nullptr));
     }
-    timing_csv.row({{"what", "run_60s_hold_bare"}, {"point", p.name},
-                    {"reps", std::to_string(o.run_reps)},
-                    {"median_s", fmt(median(hold_times))},
-                    {"min_s", fmt(*std::min_element(hold_times.begin(), hold_times.end()))},
-                    {"max_s", fmt(*std::max_element(hold_times.begin(), hold_times.end()))},
-                    {"ok", "1"}});
-    write_step(dir / ("step_" + p.name + ".csv"), rows, ne);
-    timing_csv.row({{"what", "run_" + fmt(p.window_s) + "s_sampled"}, {"point", p.name},
-                    {"reps", std::to_string(o.run_reps)},
-                    {"median_s", fmt(median(run_times))},
-                    {"min_s", fmt(*std::min_element(run_times.begin(), run_times.end()))},
-                    {"max_s", fmt(*std::max_element(run_times.begin(), run_times.end()))},
-                    {"ok", "1"}});
-    timing_csv.row({{"what", "run_" + fmt(p.window_s) + "s_bare"}, {"point", p.name},
-                    {"reps", std::to_string(o.run_reps)},
-                    {"median_s", fmt(median(bare_times))},
-                    {"min_s", fmt(*std::min_element(bare_times.begin(), bare_times.end()))},
-                    {"max_s", fmt(*std::max_element(bare_times.begin(), bare_times.end()))},
-                    {"ok", "1"}});
+    timing_row(timing_csv, "run_" + fmt(p.window_s) + "s_step_sampled", p.name, sampled, true);
+    timing_row(timing_csv, "run_" + fmt(p.window_s) + "s_step_bare", p.name, bare, true);
+    timing_row(timing_csv, "run_60s_hold_bare", p.name, hold, true);
+    const double trim_ms = median([&] {
+      std::vector<double> v;
+      for (auto& sp : cold) v.push_back(sp.cpu * 1e3);
+      return v;
+    }());
+    const double run_ms = median([&] {
+      std::vector<double> v;
+      for (auto& sp : hold) v.push_back(sp.cpu * 1e3);
+      return v;
+    }());
 
     // Point evaluations around this trim (the full set around the first
     // point, a subset around the others).
@@ -626,8 +661,7 @@ void run_aircraft(const Options& o, const std::string& name, const std::vector<P
     }
     std::cerr << name << " " << p.name << ": alpha " << alpha / kDeg << " deg, theta "
               << theta / kDeg << " deg, de " << de / kDeg << " deg, throttle " << thr
-              << ", trim " << median(times) * 1e3 << " ms, run "
-              << median(bare_times) * 1e3 << " ms\n";
+              << ", cold trim " << trim_ms << " ms CPU, 60-s run " << run_ms << " ms CPU\n";
   }
 }
 

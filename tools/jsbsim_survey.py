@@ -481,7 +481,7 @@ def write_markdown(acs: list[Aircraft], out, commit: str, src_label: str,
       "aerodynamics that the aircraft's own FCS/system channels compute "
       "(other than `fcs/*-pos-*` surface positions).\n\n")
     cols = ["aircraft (file)", "folder", "engines", "thrusters", "axes",
-            "fcs/systems", "tables (dims: count)", "ground effect (h_b-mac)",
+            "channels", "tables (dims: count)", "ground effect (h_b-mac)",
             "unusual elements", "aero reads channel outputs",
             "unresolved aero properties"] + list(extra)
     w("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")
@@ -491,7 +491,8 @@ def write_markdown(acs: list[Aircraft], out, commit: str, src_label: str,
         row = [
             f"{ac.name}" + (f" ({ac.parse_error})" if ac.parse_error else ""),
             ac.folder, engine_summary(ac), thruster_summary(ac), axes,
-            f"{'fcs' if ac.has_fcs else 'no fcs'}, {ac.n_systems} channel sets",
+            f"{'flight_control' if ac.has_fcs else 'no flight_control'}; "
+            f"{ac.n_systems - (1 if ac.has_fcs else 0)} system/autopilot",
             ", ".join(f"{k}: {v}" for k, v in sorted(ac.table_kinds.items())) or "-",
             "yes" if "aero/h_b-mac-ft" in ac.aero_props else "no",
             ", ".join(f"`{t}`" for t in ac.unusual) or "-",

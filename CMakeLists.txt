@@ -37,6 +37,8 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # DSDP 5.8 (libdsdp-dev): the SDP solver behind sdp/ (no pkg-config file or
 # CMake package in Debian, so found by name).
+# pugixml (libpugixml-dev, MIT): the XML parser of the JSBSim aircraft importer.
+find_package(pugixml 1.11 REQUIRED)
 find_path(DSDP_INCLUDE_DIR dsdp/dsdp5.h REQUIRED)
 find_library(DSDP_LIBRARY dsdp REQUIRED)
 
@@ -90,7 +92,7 @@ target_include_directories(aerolpv PUBLIC
 target_compile_features(aerolpv PUBLIC cxx_std_20)
 target_link_libraries(aerolpv
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO ${DSDP_LIBRARY})
+  PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO pugixml::pugixml ${DSDP_LIBRARY})
 target_include_directories(aerolpv SYSTEM PRIVATE ${DSDP_INCLUDE_DIR})
 target_compile_options(aerolpv PRIVATE ${AEROLPV_WARNINGS})
 aerolpv_precompile(aerolpv)

@@ -12,6 +12,8 @@ PACKAGES=(
   libeigen3-dev libboost-dev coinor-libclp-dev libceres-dev libomp-dev
   # CLI, formatting, I/O
   libcli11-dev libfmt-dev nlohmann-json3-dev libmatio-dev
+  # XML parser of the JSBSim aircraft importer (src/aircraft/jsbsim)
+  libpugixml-dev
   # SDP solver (LPV analysis and synthesis) and the second solvers tests check it against
   libdsdp-dev coinor-csdp python3-cvxopt
   # tests and benchmarks

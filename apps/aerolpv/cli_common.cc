@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
+#include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/io/atomic_file.h"
@@ -50,13 +52,72 @@ void AircraftOptions::add_to(CLI::App* app) {
                   "How the aerodynamic tables interpolate: linear (the data's and the paper's, default) or "
                   "monotone-cubic (C1, no breakpoint kinks in Jacobians; docs/validation.md)")
       ->check(CLI::IsMember(enum_name_list<Interpolation>()));
+  app->add_option("--aircraft", aircraft_path,
+                  "The aircraft: a JSBSim file (aircraft/NAME/NAME.xml, or the directory NAME) or an aerolpv "
+                  "data directory (default: the paper's Boeing 747, Hanke data; docs/aircraft.md)");
+  app->add_option("--set", set_properties,
+                  "JSBSim aircraft: give a property its value, NAME=VALUE (JSBSim name and units; repeatable)");
+  app->add_option("--flaps", flaps_norm, "JSBSim aircraft: flap position, normalised 0..1 (fcs/flap-pos-norm)");
+  app->add_option("--gear", gear_norm, "JSBSim aircraft: gear position, 0 = up, 1 = down (gear/gear-pos-norm)");
+  app->add_option("--fuel-fraction", fuel_fraction,
+                  "JSBSim aircraft: fuel in every tank as a fraction of its capacity (default: the file's contents)");
   app->add_option("--mass-kg", mass_kg, "Aircraft mass, kg (default: data set)");
   app->add_option("--iyy-kg-m2", iyy_kg_m2, "Pitch moment of inertia, kg m^2 (default: data set)");
   app->add_option("--xcg", xcg_mac, "Centre of gravity, fraction of MAC (default: data set)");
 }
 
+std::shared_ptr<const Aircraft> AircraftOptions::load_imported() const {
+  const std::filesystem::path path(aircraft_path);
+  if (!is_jsbsim_aircraft_path(path)) {
+    if (!set_properties.empty() || flaps_norm != 0.0 || gear_norm != 0.0 || fuel_fraction >= 0.0) {
+      throw InputError("--set, --flaps, --gear and --fuel-fraction are for JSBSim aircraft");
+    }
+    return nullptr;
+  }
+  const bool hanke_flags = drag_correction || cm_correction || cm_mach_slope_correction || cr2144 ||
+                           no_aeroelastic || no_load_factor || no_stabilizer_drag || no_stabilizer_lift ||
+                           (aero_flag != nullptr && aero_flag->count() > 0) || !data_dir.empty();
+  if (hanke_flags) {
+    throw InputError("--aero, --data-dir, the corrections, --cr2144 and the build-up switches are the Hanke 747's; "
+                     "a JSBSim aircraft's aerodynamics is its file");
+  }
+  if (mass_kg != 0.0 || iyy_kg_m2 != 0.0 || xcg_mac != -1.0) {
+    throw InputError("--mass-kg, --iyy-kg-m2 and --xcg are the Hanke 747's; a JSBSim aircraft's mass comes from its "
+                     "file and --fuel-fraction");
+  }
+  JsbsimConfiguration config;
+  require_in_range("--flaps", flaps_norm, 0.0, 1.0);
+  require_in_range("--gear", gear_norm, 0.0, 1.0);
+  config.flap_norm = flaps_norm;
+  config.gear_norm = gear_norm;
+  if (fuel_fraction >= 0.0) {
+    require_in_range("--fuel-fraction", fuel_fraction, 0.0, 1.0);
+    config.fuel_fraction = fuel_fraction;
+  }
+  for (const std::string& s : set_properties) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--set '{}': expected NAME=VALUE", s));
+    const std::string value = s.substr(eq + 1);
+    double v = 0.0;
+    size_t used = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty() || !std::isfinite(v)) {
+      throw InputError(fmt::format("--set '{}': the value '{}' is not a finite number", s, value));
+    }
+    config.properties[s.substr(0, eq)] = v;
+  }
+  return std::make_shared<const Aircraft>(load_jsbsim_aircraft(path, config));
+}
+
 std::shared_ptr<const Aircraft> AircraftOptions::load() const {
-  Aircraft ac = load_b747(data_dir);
+  if (!aircraft_path.empty()) {
+    if (auto imported = load_imported()) return imported;
+  }
+  Aircraft ac = aircraft_path.empty() ? load_b747(data_dir) : load_aircraft(aircraft_path);
   if (mass_kg != 0.0) {
     require_in_range("--mass-kg", mass_kg, 1e5, 5e5, "kg");
     ac.params.mass_kg = mass_kg;

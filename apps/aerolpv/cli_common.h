@@ -47,11 +47,22 @@ struct AircraftOptions {
   double mass_kg = 0.0;              ///< 0: from the data
   double iyy_kg_m2 = 0.0;            ///< 0: from the data
   double xcg_mac = -1.0;             ///< < 0: from the data
+  /// --aircraft: a JSBSim aircraft (NAME.xml, or a directory NAME/ holding
+  /// it) or an aerolpv data directory (aircraft.json); empty: the paper's 747.
+  std::string aircraft_path;
+  std::vector<std::string> set_properties;  ///< --set NAME=VALUE (JSBSim properties)
+  double flaps_norm = 0.0, gear_norm = 0.0;
+  double fuel_fraction = -1.0;       ///< < 0: the file's tank contents
 
   void add_to(CLI::App* app);
   /// Loads the aircraft with the overrides applied. @throws DataError, InputError.
   std::shared_ptr<const Aircraft> load() const;
   AeroOptions aero_options() const;
+
+ private:
+  /// A JSBSim aircraft at --aircraft, or null when the path is an aerolpv
+  /// data directory.
+  std::shared_ptr<const Aircraft> load_imported() const;
 };
 
 /// The simulation flags of `simulate` and `compare`, from SimulationOptions'

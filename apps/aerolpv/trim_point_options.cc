@@ -21,7 +21,8 @@ void TrimPointOptions::add_to(CLI::App* app, const std::string& command) {
   for (const TrimModeInfo& m : trim_mode_infos()) {
     modes_help += "\n  " + std::string(m.name) + ": " + std::string(m.summary);
   }
-  app->add_option("--mode", mode, modes_help)->capture_default_str();
+  mode_ = app->add_option("--mode", mode, modes_help + "\n(an aircraft without a stabilizer: conventional)")
+              ->capture_default_str();
   alpha_ = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper mode)");
   speed_ = app->add_option("--speed", speed_m_s, "True airspeed, m/s (or --mach)");
   mach_ = app->add_option("--mach", mach, "Mach number, ISA speed of sound at --altitude (instead of --speed)");
@@ -29,15 +30,18 @@ void TrimPointOptions::add_to(CLI::App* app, const std::string& command) {
   app->add_option("--gamma", gamma_deg, "Flight-path angle, deg (conventional, climb, pull-up)");
   app->add_option("--load-factor", load_factor, "Normal load factor n, g (pull-up)");
   rate_ = app->add_option("--pitch-rate", pitch_rate_deg_s, "Pitch rate, deg/s (pull-up; instead of --load-factor)");
-  app->add_option("--fixed", fixed, "Pitch effector held fixed in alpha-free modes: elevator or stabilizer")
-      ->check(CLI::IsMember(enum_name_list<FixedEffector>()));
+  fixed_ = app->add_option("--fixed", fixed,
+                           "Pitch effector held fixed in alpha-free modes: elevator or stabilizer (an aircraft "
+                           "without a stabilizer: stabilizer)")
+               ->check(CLI::IsMember(enum_name_list<FixedEffector>()));
   app->add_option("--fixed-value", fixed_deg, "Value of the fixed effector, deg");
 }
 
-TrimRequest TrimPointOptions::to_request() const {
+TrimRequest TrimPointOptions::to_request(const Aircraft& aircraft) const {
   using units::kDegToRad;
   TrimRequest req;
-  req.mode = parse_trim_mode(mode);
+  const bool no_stabilizer = !aircraft.effectors.stabilizer;
+  req.mode = no_stabilizer && mode_->count() == 0 ? TrimMode::kConventional : parse_trim_mode(mode);
   if (req.mode == TrimMode::kPaper && alpha_->count() == 0) {
     throw InputError(fmt::format("{} --mode paper needs --alpha (deg)", command_));
   }
@@ -59,7 +63,7 @@ TrimRequest TrimPointOptions::to_request() const {
   req.gamma_rad = gamma_deg * kDegToRad;
   req.load_factor = load_factor;
   if (rate_->count() > 0) req.pitch_rate_rad_s = pitch_rate_deg_s * kDegToRad;
-  req.fixed = parse_fixed_effector(fixed);
+  req.fixed = no_stabilizer && fixed_->count() == 0 ? FixedEffector::kStabilizer : parse_fixed_effector(fixed);
   req.fixed_value_rad = fixed_deg * kDegToRad;
   return req;
 }
@@ -85,8 +89,8 @@ Command register_trim_point_command(CLI::App& app, const std::string& name, cons
   args->point.add_to(sub, name);
   sub->add_flag("--json", args->json, json_help);
   auto run = [args, body = std::move(body)]() {
-    const TrimRequest req = args->point.to_request();
     const auto ac = args->aircraft.load();
+    const TrimRequest req = args->point.to_request(*ac);
     const AeroOptions aero = args->aircraft.aero_options();
     return body(TrimPointCall{*ac, aero, req, args->json});
   };

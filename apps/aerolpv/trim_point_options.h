@@ -32,12 +32,16 @@ struct TrimPointOptions {
 
   /// Adds the options to `app`; `command` names the command in error messages.
   void add_to(CLI::App* app, const std::string& command);
-  /// The request in SI. @throws InputError (paper mode without --alpha,
-  /// neither or both of --speed and --mach, invalid values).
-  TrimRequest to_request() const;
+  /// The request in SI for `aircraft`. An aircraft without a stabilizer
+  /// (an imported one, usually) defaults to the conventional trim with the
+  /// stabilizer held, so the elevator trims. @throws InputError (paper mode
+  /// without --alpha, neither or both of --speed and --mach, invalid values).
+  TrimRequest to_request(const Aircraft& aircraft) const;
 
  private:
   std::string command_;
+  CLI::Option* mode_ = nullptr;
+  CLI::Option* fixed_ = nullptr;
   CLI::Option* alpha_ = nullptr;
   CLI::Option* speed_ = nullptr;
   CLI::Option* mach_ = nullptr;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "aerolpv/aircraft/aircraft_loader.h"
+#include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
@@ -198,7 +199,11 @@ void bind_aircraft(py::module_& m) {
                              "AircraftLimits (a read-only copy).")
       .def_property_readonly("name", [](const AircraftHandle& a) { return a.get().params.name; })
       .def_property_readonly("data_dir", [](const AircraftHandle& a) { return a.get().data_dir; },
-                             "The directory the aircraft was loaded from.")
+                             "The directory (or JSBSim file) the aircraft was loaded from.")
+      .def_property_readonly("has_stabilizer", [](const AircraftHandle& a) { return a.get().effectors.stabilizer; },
+                             "Whether the aircraft has a stabilizer (pitch trim surface) input.")
+      .def_property_readonly("import_notes", [](const AircraftHandle& a) { return a.get().import_notes; },
+                             "What a JSBSim import fixed and noticed, one line each (empty otherwise).")
       .def(
           "derivatives",
           [](const AircraftHandle& a, py::handle x, py::handle u, py::handle aero) {
@@ -297,14 +302,45 @@ void bind_aircraft(py::module_& m) {
       "override out of range.");
   m.def(
       "load_aircraft",
-      [](const std::string& aircraft_dir, std::optional<double> mass_kg,
-         std::optional<double> iyy_kg_m2, std::optional<double> xcg_mac) {
-        return with_overrides(load_aircraft(aircraft_dir), mass_kg, iyy_kg_m2, xcg_mac);
+      [](const std::string& path, std::optional<double> mass_kg, std::optional<double> iyy_kg_m2,
+         std::optional<double> xcg_mac, std::optional<py::dict> configuration) {
+        if (is_jsbsim_aircraft_path(path)) {
+          if (mass_kg || iyy_kg_m2 || xcg_mac) {
+            throw InputError("mass_kg, iyy_kg_m2 and xcg_mac are the Hanke 747's overrides; a JSBSim aircraft's "
+                             "mass comes from its file and configuration['fuel_fraction']");
+          }
+          JsbsimConfiguration c;
+          if (configuration) {
+            for (const auto& [key, value] : *configuration) {
+              const std::string k = py::str(key);
+              if (k == "flaps") c.flap_norm = value.cast<double>();
+              else if (k == "flap_deg") c.flap_deg = value.cast<double>();
+              else if (k == "gear") c.gear_norm = value.cast<double>();
+              else if (k == "speedbrake") c.speedbrake_norm = value.cast<double>();
+              else if (k == "spoilers") c.spoiler_norm = value.cast<double>();
+              else if (k == "fuel_fraction") c.fuel_fraction = value.cast<double>();
+              else if (k == "height_over_span") c.height_over_span = value.cast<double>();
+              else if (k == "properties") c.properties = value.cast<std::map<std::string, double>>();
+              else {
+                throw InputError(fmt::format("configuration: unknown entry '{}' (flaps, flap_deg, gear, speedbrake, "
+                                             "spoilers, fuel_fraction, height_over_span, properties)",
+                                             k));
+              }
+            }
+          }
+          return AircraftHandle{std::make_shared<const Aircraft>(load_jsbsim_aircraft(path, c))};
+        }
+        if (configuration) throw InputError("configuration is for JSBSim aircraft files");
+        return with_overrides(load_aircraft(path), mass_kg, iyy_kg_m2, xcg_mac);
       },
-      py::arg("aircraft_dir"), py::arg("mass_kg") = py::none(), py::arg("iyy_kg_m2") = py::none(),
-      py::arg("xcg_mac") = py::none(),
-      "Loads <aircraft_dir>/aircraft.json and the tables it names, validating each.\n"
-      "Overrides as load_b747. Raises DataError naming the file (and line or field).");
+      py::arg("path"), py::arg("mass_kg") = py::none(), py::arg("iyy_kg_m2") = py::none(),
+      py::arg("xcg_mac") = py::none(), py::arg("configuration") = py::none(),
+      "Loads an aircraft: a JSBSim definition (NAME.xml, or the directory NAME holding it;\n"
+      "docs/aircraft.md) or an aerolpv data directory (aircraft.json and its tables).\n\n"
+      "configuration (JSBSim only): a dict with flaps (0..1), flap_deg, gear (0 up .. 1),\n"
+      "speedbrake, spoilers, fuel_fraction (0..1 of every tank), height_over_span (ground\n"
+      "effect; default 100, far out of it) and properties {JSBSim name: value}.\n"
+      "Overrides (aerolpv data only) as load_b747. Raises DataError naming the file and line.");
 }
 
 }  // namespace aerolpv::python

@@ -52,7 +52,7 @@ Coefficients<T> coefficients_at(const Aircraft& ac, const AeroOptions& opt, cons
   const T cl = (at.cl_static + at.dcl_dalphadot * alpha_dot) / (1.0 - at.dcl_dnz * qs / (p.mass_kg * g));
   const T load_factor = qs * cl / (p.mass_kg * g);
   const T cl_star = cl - at.cl_controls;
-  const T cd = drag_coefficient(ac, opt, cl_star, mach, alpha, stabilizer, counter);
+  const T cd = drag_after_lift(ac, opt, cond, cl, cl_star, alpha_dot, load_factor, counter);
   const T sa = sin(alpha), ca = cos(alpha);
   const T cm = moment_coefficient_about_cg(p, at, cl, cd, sa, ca, alpha_dot, load_factor);
   return {cl, cd, cm};

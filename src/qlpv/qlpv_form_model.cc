@@ -55,8 +55,8 @@ Tangent<T> drag_at_q_eq(const DragContext<T>& c, double q_eq, LookupCounter* cou
       solve_lift<D>(c.aircraft.params, at, q, cond.speed_m_s, constant(c.qs), constant(c.sin_alpha),
                     constant(c.cos_alpha), constant(c.thrust_total), constant(c.cos_gamma));
   const D cl_star = lift.cl - at.cl_controls;
-  return drag_coefficient(c.aircraft, c.options, cl_star, cond.mach, cond.alpha_rad, cond.stabilizer_rad,
-                          counter);
+  return drag_after_lift(c.aircraft, c.options, cond, lift.cl, cl_star, lift.alpha_dot_rad_s, lift.load_factor,
+                         counter);
 }
 
 /// CD(q_eq) + dCD/dq|_{q_eq} (q - q_eq), keeping the two parts when asked.

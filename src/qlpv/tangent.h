@@ -106,4 +106,72 @@ Tangent<T> operator/(double c, const Tangent<T>& a) {
   return {c * inv, -c * inv * inv * a.d};
 }
 
+// Elementary functions (used by expression-graph aerodynamics and the ISA
+// on this scalar): f(v + d e) = f(v) + f'(v) d e, with f'(v) on the base
+// scalar, so a nested AD base keeps every derivative.
+template <class T>
+Tangent<T> sin(const Tangent<T>& a) {
+  using std::cos;
+  using std::sin;
+  return {sin(a.v), cos(a.v) * a.d};
+}
+template <class T>
+Tangent<T> cos(const Tangent<T>& a) {
+  using std::cos;
+  using std::sin;
+  return {cos(a.v), -sin(a.v) * a.d};
+}
+template <class T>
+Tangent<T> tan(const Tangent<T>& a) {
+  using std::cos;
+  using std::tan;
+  const T c = cos(a.v);
+  return {tan(a.v), a.d / (c * c)};
+}
+template <class T>
+Tangent<T> asin(const Tangent<T>& a) {
+  using std::asin;
+  using std::sqrt;
+  return {asin(a.v), a.d / sqrt(1.0 - a.v * a.v)};
+}
+template <class T>
+Tangent<T> acos(const Tangent<T>& a) {
+  using std::acos;
+  using std::sqrt;
+  return {acos(a.v), -a.d / sqrt(1.0 - a.v * a.v)};
+}
+template <class T>
+Tangent<T> atan(const Tangent<T>& a) {
+  using std::atan;
+  return {atan(a.v), a.d / (1.0 + a.v * a.v)};
+}
+template <class T>
+Tangent<T> atan2(const Tangent<T>& y, const Tangent<T>& x) {
+  using std::atan2;
+  const T r2 = x.v * x.v + y.v * y.v;
+  return {atan2(y.v, x.v), (x.v * y.d - y.v * x.d) / r2};
+}
+template <class T>
+Tangent<T> exp(const Tangent<T>& a) {
+  using std::exp;
+  const T e = exp(a.v);
+  return {e, e * a.d};
+}
+template <class T>
+Tangent<T> log(const Tangent<T>& a) {
+  using std::log;
+  return {log(a.v), a.d / a.v};
+}
+template <class T>
+Tangent<T> sqrt(const Tangent<T>& a) {
+  using std::sqrt;
+  const T s = sqrt(a.v);
+  return {s, a.d / (2.0 * s)};
+}
+template <class T>
+Tangent<T> pow(const Tangent<T>& a, double p) {
+  using std::pow;
+  return {pow(a.v, p), p * pow(a.v, p - 1.0) * a.d};
+}
+
 }  // namespace aerolpv::qlpv_internal

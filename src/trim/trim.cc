@@ -45,6 +45,18 @@ void require_angle_in_range(std::string_view name, double value_rad, double lo_r
 
 void require_effector_value(const Aircraft& ac, FixedEffector fixed, double value_rad) {
   const AircraftLimits& l = ac.limits;
+  if (!ac.effectors.stabilizer) {
+    if (fixed == FixedEffector::kElevator) {
+      throw InputError(fmt::format("{} has no stabilizer, so it cannot trim with the elevator held: hold the "
+                                   "stabilizer (fixed effector 'stabilizer', at 0) and the elevator trims",
+                                   ac.params.name));
+    }
+    if (value_rad != 0.0) {
+      throw InputError(fmt::format("{} has no stabilizer: the fixed stabilizer must be 0, not {:.6g} deg",
+                                   ac.params.name, value_rad * kRadToDeg));
+    }
+    return;
+  }
   if (fixed == FixedEffector::kElevator) {
     require_angle_in_range("fixed elevator", value_rad, l.elevator_min_rad, l.elevator_max_rad);
   } else {
@@ -189,6 +201,11 @@ void check_trim_limits(const Aircraft& ac, TrimResult& r) {
 TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
                              double speed_m_s, double altitude_m, const TrimOptions& options) {
   options.Validate();
+  if (!ac.effectors.stabilizer) {
+    throw InputError(fmt::format("the paper's trim solves the elevator, the stabilizer and the thrust at a given "
+                                 "alpha; {} has no stabilizer: use the conventional trim (the elevator trims)",
+                                 ac.params.name));
+  }
   validate_flight_point(ac, alpha_rad, speed_m_s, altitude_m);
   TrimProblem prob;
   prob.speed_m_s = speed_m_s;

@@ -194,7 +194,14 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   // Invert CL_basic(alpha_w, M) = CL_req by scanning the alpha range.
   const double lo = ac.limits.alpha_min_rad, hi = ac.limits.alpha_max_rad;
   const double off_deg = p.alpha_w_offset_rad * kRadToDeg;
-  auto cl_at = [&](double alpha) { return ac.tables.cl_basic(alpha * kRadToDeg + off_deg, mach); };
+  // An imported aircraft: its static lift with the controls at zero.
+  auto condition_at = [&](double alpha) {
+    return AeroCondition<double>{alpha, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0};
+  };
+  auto cl_at = [&](double alpha) {
+    if (ac.expression_aero) return aero_terms(ac, AeroOptions{}, condition_at(alpha)).cl_static;
+    return ac.tables.cl_basic(alpha * kRadToDeg + off_deg, mach);
+  };
   double alpha = 0.5 * (lo + hi);
   const int n = 60;
   double a0 = lo, c0 = cl_at(lo);
@@ -210,7 +217,9 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
     c0 = c1;
   }
   if (!found) alpha = cl_req < cl_at(lo) ? lo : hi - 2.0 * units::kDegToRad;
-  const double cd = ac.tables.cd_mach(cl_req, mach);
+  const double cd = ac.expression_aero
+                        ? drag_after_lift(ac, AeroOptions{}, condition_at(alpha), cl_req, cl_req, 0.0, load_factor)
+                        : ac.tables.cd_mach(cl_req, mach);
   const double thrust_total = qs * cd + weight * std::sin(gamma_rad);
   // thrust per engine / (weight per engine) = total thrust / weight
   return {alpha, thrust_total / weight};

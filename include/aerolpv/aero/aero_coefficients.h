@@ -51,11 +51,32 @@ struct AeroTerms {
   T dcm_dnz;          ///< per g
 };
 
+/// The lift and moment terms of an expression-graph model (expression_aero.h).
+template <class T>
+AeroTerms<T> expression_aero_terms(const ExpressionAero& m, const AeroOptions& opt, const AeroCondition<T>& c,
+                                   LookupCounter* counter) {
+  const std::vector<T> vars =
+      m.variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
+  std::vector<T> v(static_cast<size_t>(m.graph().num_nodes()), make_constant<T>(0.0) * c.mach);
+  m.graph().evaluate<T>(vars, v, m.terms_schedule(), expr::EvalOptions{counter, opt.interpolation});
+  auto out = [&](AeroOutput o) { return v[static_cast<size_t>(m.output_node(o))]; };
+  T cm_static = out(AeroOutput::kCmStatic);
+  T dcm_dalphadot = out(AeroOutput::kDcmDalphadot);
+  T dcl_dalphadot = out(AeroOutput::kDclDalphadot);
+  if (!opt.alpha_dot_terms) {
+    dcm_dalphadot = make_constant<T>(0.0) * c.mach;
+    dcl_dalphadot = make_constant<T>(0.0) * c.mach;
+  }
+  return {out(AeroOutput::kClStatic), out(AeroOutput::kClControls), dcl_dalphadot, out(AeroOutput::kDclDnz),
+          cm_static, dcm_dalphadot, out(AeroOutput::kDcmDnz)};
+}
+
 /// Lift and moment terms at `c`. Lookups outside a table's range are held at
 /// the end value and counted in `counter` (if given).
 template <class T>
 AeroTerms<T> aero_terms(const Aircraft& ac, const AeroOptions& opt, const AeroCondition<T>& c,
                         LookupCounter* counter = nullptr) {
+  if (ac.expression_aero) return expression_aero_terms(*ac.expression_aero, opt, c, counter);
   using units::kMToFt;
   using units::kRadToDeg;
   const AeroTables& tb = ac.tables;
@@ -145,6 +166,28 @@ T drag_coefficient(const Aircraft& ac, const AeroOptions& opt, const T& cl_star,
     cd += tb.cd_stabilizer(alpha_w_deg, make_constant<T>(0.0), counter, im) * (stabilizer_rad * kRadToDeg);
   }
   return cd;
+}
+
+/// The drag coefficient after the lift loop, for any aircraft: the Hanke
+/// tables at CL_star (drag_coefficient), or the expression model's drag with
+/// the total lift coefficient, alpha' and n_z it may read.
+template <class T>
+T drag_after_lift(const Aircraft& ac, const AeroOptions& opt, const AeroCondition<T>& c, const T& cl,
+                  const T& cl_star, const T& alpha_dot_rad_s, const T& load_factor, LookupCounter* counter = nullptr) {
+  if (!ac.expression_aero) {
+    return drag_coefficient(ac, opt, cl_star, c.mach, c.alpha_rad, c.stabilizer_rad, counter);
+  }
+  const ExpressionAero& m = *ac.expression_aero;
+  std::vector<T> vars =
+      m.variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
+  m.set_late(vars, AeroVariable::kAlphaDotRadS, opt.alpha_dot_terms ? alpha_dot_rad_s : T(alpha_dot_rad_s * 0.0));
+  m.set_late(vars, AeroVariable::kLoadFactor, load_factor);
+  m.set_late(vars, AeroVariable::kLiftCoefficient, cl);
+  std::vector<T> v(static_cast<size_t>(m.graph().num_nodes()), make_constant<T>(0.0) * c.mach);
+  const expr::EvalOptions eo{counter, opt.interpolation};
+  m.graph().evaluate<T>(vars, v, m.terms_schedule(), expr::EvalOptions{nullptr, opt.interpolation});
+  m.graph().evaluate<T>(vars, v, m.drag_schedule(), eo);
+  return v[static_cast<size_t>(m.output_node(AeroOutput::kCd))];
 }
 
 }  // namespace aerolpv

@@ -9,9 +9,13 @@
 /// deg) and are converted where they are looked up (aero/).
 #pragma once
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "aerolpv/aero/expression_aero.h"
 #include "aerolpv/tables/table.h"
 
 namespace aerolpv {
@@ -33,6 +37,25 @@ struct AircraftParams {
   double thrust_arm_m = 0.0;          ///< thrust line below the cg (nose-up moment for + thrust)
   double thrust_inclination_rad = 0.0;  ///< thrust line tilted nose-up from the body x axis
   double sls_thrust_per_engine_n = 0.0; ///< sea-level static rated thrust, per engine
+  /// The aerodynamic moment reference point below the cg (body z, m). The
+  /// fore-aft offset is `(xcg_mac - moment_reference_mac) * mean_chord_m`;
+  /// zero for the Hanke 747, whose reference is on the cg's waterline.
+  double moment_reference_below_cg_m = 0.0;
+};
+
+/// Which control effectors the aircraft has. Every aircraft has an elevator
+/// and thrust; the stabilizer (pitch trim surface) is optional, and without
+/// it the stabilizer input must stay zero.
+struct AircraftEffectors {
+  bool stabilizer = true;
+};
+
+/// Idle and maximum thrust per engine as an expression graph of `mach` and
+/// `altitude_m` (an imported engine deck), outputs `idle_n` and `max_n`.
+struct ThrustGraph {
+  expr::Graph graph;
+  /// The breakpoint range of each table variable (JSBSim property names).
+  std::map<std::string, std::pair<double, double>> ranges;
 };
 
 /// Control and envelope limits, SI.
@@ -81,12 +104,22 @@ struct AeroTables {
   std::optional<Table2D> cm_mach_slope_correction;  ///< dCm(mach, alt_ft): CR-2144 Cm_M (issue 14)
 };
 
-/// One aircraft: constants, limits and tables. Immutable after loading.
+/// One aircraft: constants, limits and its aerodynamic and engine model,
+/// either the Hanke tables (`tables`) or compiled expression graphs
+/// (`expression_aero`, `thrust`, set by an importer such as
+/// aircraft/jsbsim_loader.h). Immutable after loading.
 struct Aircraft {
   AircraftParams params;
   AircraftLimits limits;
   AeroTables tables;
   std::string data_dir;  ///< where it was loaded from
+  AircraftEffectors effectors;
+  /// Set for an aircraft defined by expression graphs; `tables` is then unused.
+  std::shared_ptr<const ExpressionAero> expression_aero;
+  std::shared_ptr<const ThrustGraph> thrust;
+  /// What the importer fixed (configuration, properties given a value) and
+  /// noticed (lateral coefficients that do not vanish), one line each.
+  std::vector<std::string> import_notes;
 };
 
 }  // namespace aerolpv

@@ -100,7 +100,11 @@ T moment_coefficient_about_cg(const AircraftParams& p, const AeroTerms<T>& at, c
                               const T& load_factor) {
   const T cn = cl * cos_alpha + cd * sin_alpha;
   const T cm_ref = at.cm_static + at.dcm_dalphadot * alpha_dot_rad_s + at.dcm_dnz * load_factor;
-  return cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
+  if (p.moment_reference_below_cg_m == 0.0) return cm_ref + cn * (p.xcg_mac - p.moment_reference_mac);
+  // The axial force CA = CD cos a - CL sin a acts at the reference point
+  // below the cg too: a reference below the cg pitches the nose down with drag.
+  const T ca = cd * cos_alpha - cl * sin_alpha;
+  return cm_ref + cn * (p.xcg_mac - p.moment_reference_mac) - ca * (p.moment_reference_below_cg_m / p.mean_chord_m);
 }
 
 /// What the drag model is given: the flight condition and the quantities the
@@ -116,14 +120,17 @@ struct DragContext {
   const T& thrust_total;  ///< N (all engines)
   const T& cos_gamma;     ///< as given by the attitude terms
   const T& cl_star;       ///< lift without the control terms (the drag-table argument)
+  const T& cl;            ///< the total lift coefficient
+  const T& alpha_dot_rad_s;
+  const T& load_factor;
 };
 
 /// The exact drag (the nonlinear model): the drag tables at CL_star.
 struct ExactDrag {
   template <class T>
   T operator()(const DragContext<T>& c, LookupCounter* counter) const {
-    return drag_coefficient(c.aircraft, c.options, c.cl_star, c.condition.mach, c.condition.alpha_rad,
-                            c.condition.stabilizer_rad, counter);
+    return drag_after_lift(c.aircraft, c.options, c.condition, c.cl, c.cl_star, c.alpha_dot_rad_s, c.load_factor,
+                           counter);
   }
 };
 
@@ -171,7 +178,9 @@ StateVector<T> longitudinal_derivatives_with(const Aircraft& ac, const AeroOptio
   const LiftSolution<T> lift = solve_lift(p, at, q, speed, qs, sa, ca, thrust_total, att.cos_gamma);
   const T& cl = lift.cl;
   const T cl_star = cl - at.cl_controls;
-  const T cd = drag(DragContext<T>{ac, opt, cond, qs, sa, ca, thrust_total, att.cos_gamma, cl_star}, counter);
+  const T cd = drag(DragContext<T>{ac, opt, cond, qs, sa, ca, thrust_total, att.cos_gamma, cl_star, cl,
+                                   lift.alpha_dot_rad_s, lift.load_factor},
+                    counter);
 
   const T fx = -qs * (cd * ca - cl * sa) + thrust_total * ceps - m * g * att.sin_theta;
   const T fz = -qs * (cd * sa + cl * ca) - thrust_total * seps + m * g * att.cos_theta;

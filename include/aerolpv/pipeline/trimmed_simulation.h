@@ -60,7 +60,9 @@ struct EnumNames<UnacceptableStart> {
 /// The trim's message and each violated limit, `; `-separated.
 std::string trim_problems(const TrimResult& trim);
 
-/// Trims in paper mode at `start`.
+/// Trims in paper mode at `start`; an aircraft without a stabilizer (an
+/// imported one) trims level at (V, h) with the elevator, and `start`'s alpha
+/// is not used.
 /// @throws InputError "cannot start: the trim at alpha ... is not converged:
 ///   ..." when it does not converge, and "... is not acceptable: ..." when it
 ///   violates a limit and `policy` is kReject; or for invalid input.

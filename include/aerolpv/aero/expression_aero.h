@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: Apache-2.0
+/// @file
+/// An aerodynamic model given as an expression graph (expr/graph.h): the lift,
+/// drag and pitching-moment coefficients as functions of named flight
+/// variables. It knows no aircraft and no file format: an importer (for
+/// JSBSim files, aircraft/jsbsim_loader.h) compiles an aircraft's functions
+/// into one, and the equations of motion evaluate it through aero_terms(),
+/// with the same code for values and AD Jacobians.
+///
+/// The graph's outputs follow the split of aero/aero_coefficients.h: the lift
+/// and moment without the angle-of-attack-rate and load-factor terms, and the
+/// exact coefficients of those terms (the builder checks that the dependence
+/// is affine, so the algebraic loop of the equations of motion has its closed
+/// form). Drag is evaluated after the loop, so it may read the lift
+/// coefficient (`cl`), the angle-of-attack rate and the load factor.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/core/units.h"
+#include "aerolpv/expr/graph.h"
+
+namespace aerolpv {
+
+/// The flight variables an aerodynamic graph may read, SI.
+enum class AeroVariable : int {
+  kAlphaRad,
+  kPitchRateRadS,
+  kSpeedMS,
+  kAltitudeM,
+  kMach,
+  kDynamicPressurePa,
+  kDensityKgM3,
+  kElevatorRad,
+  kStabilizerRad,
+  kAlphaDotRadS,    ///< known only after the lift loop: drag only
+  kLoadFactor,      ///< likewise
+  kLiftCoefficient, ///< likewise: the total lift coefficient CL
+  kCount,
+};
+
+/// Graph variable names of the AeroVariable values, in order.
+inline constexpr std::array<std::string_view, static_cast<size_t>(AeroVariable::kCount)> kAeroVariableNames = {
+    "alpha_rad", "q_rad_s", "speed_m_s", "altitude_m", "mach", "qbar_pa", "density_kg_m3",
+    "elevator_rad", "stabilizer_rad", "alpha_dot_rad_s", "load_factor", "cl"};
+
+/// The graph outputs, in AeroTerms order plus the drag.
+enum class AeroOutput : int {
+  kClStatic,
+  kClControls,
+  kDclDalphadot,
+  kDclDnz,
+  kCmStatic,
+  kDcmDalphadot,
+  kDcmDnz,
+  kCd,
+  kCount,
+};
+
+inline constexpr std::array<std::string_view, static_cast<size_t>(AeroOutput::kCount)> kAeroOutputNames = {
+    "cl_static", "cl_controls", "dcl_dalphadot", "dcl_dnz", "cm_static", "dcm_dalphadot", "dcm_dnz", "cd"};
+
+/// The compiled aerodynamic model. Immutable; shared by every thread.
+class ExpressionAero {
+ public:
+  /// `graph` must have an output for each AeroOutput name (kAeroOutputNames)
+  /// and read only AeroVariable names. The terms outputs must not read the
+  /// variables known only after the lift loop.
+  /// @throws InputError naming what is missing or misplaced.
+  explicit ExpressionAero(expr::Graph graph);
+
+  const expr::Graph& graph() const { return graph_; }
+  int output_node(AeroOutput o) const { return outputs_[static_cast<size_t>(o)]; }
+  /// The graph variable index of `v`, or -1 when the model does not read it.
+  int variable_index(AeroVariable v) const { return variables_[static_cast<size_t>(v)]; }
+  bool reads(AeroVariable v) const { return variable_index(v) >= 0; }
+
+  /// The flight variables of one evaluation (the late ones may be left zero
+  /// for the terms).
+  template <class T>
+  std::vector<T> variables(const T& alpha, const T& q, const T& speed, const T& altitude, const T& mach,
+                           const T& elevator, const T& stabilizer) const {
+    std::vector<T> v(static_cast<size_t>(graph_.num_variables()), make_constant<T>(0.0) * mach);
+    const AtmosphereState<T> atm = isa(altitude);
+    auto put = [&](AeroVariable k, const T& x) {
+      const int i = variable_index(k);
+      if (i >= 0) v[static_cast<size_t>(i)] = x;
+    };
+    put(AeroVariable::kAlphaRad, alpha);
+    put(AeroVariable::kPitchRateRadS, q);
+    put(AeroVariable::kSpeedMS, speed);
+    put(AeroVariable::kAltitudeM, altitude);
+    put(AeroVariable::kMach, mach);
+    if (reads(AeroVariable::kDynamicPressurePa)) put(AeroVariable::kDynamicPressurePa, T(0.5 * atm.density_kg_m3 * speed * speed));
+    put(AeroVariable::kDensityKgM3, atm.density_kg_m3);
+    put(AeroVariable::kElevatorRad, elevator);
+    put(AeroVariable::kStabilizerRad, stabilizer);
+    return v;
+  }
+
+  /// Sets a late variable (after the lift loop) in `v`.
+  template <class T>
+  void set_late(std::vector<T>& v, AeroVariable k, const T& x) const {
+    const int i = variable_index(k);
+    if (i >= 0) v[static_cast<size_t>(i)] = x;
+  }
+
+  /// The nodes the terms need, and those the drag needs on top of them.
+  const std::vector<int>& terms_schedule() const { return terms_schedule_; }
+  const std::vector<int>& drag_schedule() const { return drag_schedule_; }
+
+ private:
+  expr::Graph graph_;
+  std::array<int, static_cast<size_t>(AeroOutput::kCount)> outputs_{};
+  std::array<int, static_cast<size_t>(AeroVariable::kCount)> variables_{};
+  std::vector<int> terms_schedule_;
+  std::vector<int> drag_schedule_;
+};
+
+}  // namespace aerolpv

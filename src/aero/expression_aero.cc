@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "aerolpv/aero/expression_aero.h"
+
+#include <fmt/format.h>
+
+#include "aerolpv/core/error.h"
+
+namespace aerolpv {
+
+ExpressionAero::ExpressionAero(expr::Graph graph) : graph_(std::move(graph)) {
+  for (size_t k = 0; k < kAeroOutputNames.size(); ++k) {
+    outputs_[k] = graph_.find_output(kAeroOutputNames[k]);
+    if (outputs_[k] < 0) {
+      throw InputError(fmt::format("aerodynamic graph: no output '{}'", kAeroOutputNames[k]));
+    }
+  }
+  for (size_t k = 0; k < kAeroVariableNames.size(); ++k) variables_[k] = graph_.find_variable(kAeroVariableNames[k]);
+  for (const std::string& name : graph_.variable_names()) {
+    bool known = false;
+    for (std::string_view n : kAeroVariableNames) known = known || n == name;
+    if (!known) throw InputError(fmt::format("aerodynamic graph: '{}' is not a flight variable", name));
+  }
+  std::vector<int> terms;
+  for (AeroOutput o : {AeroOutput::kClStatic, AeroOutput::kClControls, AeroOutput::kDclDalphadot,
+                       AeroOutput::kDclDnz, AeroOutput::kCmStatic, AeroOutput::kDcmDalphadot, AeroOutput::kDcmDnz}) {
+    const int node = output_node(o);
+    for (AeroVariable late : {AeroVariable::kAlphaDotRadS, AeroVariable::kLoadFactor, AeroVariable::kLiftCoefficient}) {
+      if (graph_.depends_on(node, variable_index(late))) {
+        throw InputError(fmt::format("aerodynamic graph: output '{}' reads '{}', which is known only after the lift",
+                                     kAeroOutputNames[static_cast<size_t>(o)],
+                                     kAeroVariableNames[static_cast<size_t>(late)]));
+      }
+    }
+    terms.push_back(node);
+  }
+  terms_schedule_ = graph_.schedule(terms);
+  std::vector<bool> done(static_cast<size_t>(graph_.num_nodes()), false);
+  for (int i : terms_schedule_) done[static_cast<size_t>(i)] = true;
+  const int cd = output_node(AeroOutput::kCd);
+  drag_schedule_ = graph_.schedule(std::span<const int>(&cd, 1), done);
+}
+
+}  // namespace aerolpv

@@ -1,0 +1,130 @@
+# SPDX-License-Identifier: Apache-2.0
+"""JSBSim aircraft from Python and the command line: aerolpv.load_aircraft on
+the five jets of data/jsbsim, trimmed against JSBSim's own FGTrim trims
+(tests/fixtures/jsbsim_reference, made by tools/jsbsim_reference), the AD
+Jacobian against central differences, and bad files and flags giving one
+line, exit 2 and no output file."""
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import aerolpv
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+DATA = REPO / "data" / "jsbsim"
+REFERENCE = REPO / "tests" / "fixtures" / "jsbsim_reference"
+CLI = os.environ.get("AEROLPV_CLI", str(REPO / "build" / "aerolpv"))
+JETS = ["737", "B747", "A320", "MD11", "f16"]
+
+
+def reference_trims(jet):
+    with open(REFERENCE / jet / "trim.csv") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.mark.parametrize("jet", JETS)
+def test_trim_matches_jsbsim_fgtrim(jet):
+    rows = reference_trims(jet)
+    assert len(rows) == 4
+    for row in rows:
+        ac = aerolpv.load_aircraft(str(DATA / jet / f"{jet}.xml"),
+                                   configuration={"fuel_fraction": float(row["set_fuel_fraction"])})
+        assert not ac.has_stabilizer
+        tr = aerolpv.trim_conventional(ac, float(row["vt_mps"]), float(row["h_sl_ft"]) * 0.3048,
+                                       fixed="stabilizer")
+        assert tr.converged, (jet, row["point"], tr.message)
+        assert tr.alpha_deg == pytest.approx(float(row["alpha_deg"]), abs=0.05), (jet, row["point"])
+        assert tr.elevator_deg == pytest.approx(float(row["elevator_pos_deg"]), abs=0.1), (jet, row["point"])
+        assert tr.thrust_n == pytest.approx(float(row["thrust_N_0"]), rel=0.01), (jet, row["point"])
+
+
+def test_jacobian_matches_central_differences():
+    ac = aerolpv.load_aircraft(str(DATA / "737" / "737.xml"))
+    x = np.array([0.06, 0.01, 220.0, 0.07, 9000.0])
+    u = np.array([-0.05, 0.0, 25000.0])
+    _, a, b = ac.jacobians(x, u)
+    for k in range(8):
+        h = 1e-6 * max(1.0, abs(x[k] if k < 5 else u[k - 5]))
+        dx, du = np.zeros(5), np.zeros(3)
+        if k < 5:
+            dx[k] = h
+        else:
+            du[k - 5] = h
+        fd = (ac.derivatives(x + dx, u + du) - ac.derivatives(x - dx, u - du)) / (2 * h)
+        col = a[:, k] if k < 5 else b[:, k - 5]
+        np.testing.assert_allclose(col, fd, rtol=1e-6, atol=1e-7)
+
+
+def test_configuration_and_notes():
+    ac = aerolpv.load_aircraft(str(DATA / "f16"))
+    # The F-16's leading-edge flaps are scheduled by its flight controls: held at 0, and said so.
+    assert any(n.startswith("fcs/lef-pos-rad = 0") for n in ac.import_notes), ac.import_notes
+    with pytest.raises(aerolpv.InputError, match="unknown entry 'flapz'"):
+        aerolpv.load_aircraft(str(DATA / "737" / "737.xml"), configuration={"flapz": 1.0})
+    with pytest.raises(aerolpv.InputError, match="Hanke"):
+        aerolpv.load_aircraft(str(DATA / "737" / "737.xml"), mass_kg=50000.0)
+
+
+def test_bad_file_names_file_and_line(tmp_path):
+    src = (DATA / "737" / "737.xml").read_text()
+    bad = src.replace("<property>aero/qbar-psf</property>", "<property>aero/qbar-psx</property>", 1)
+    line = bad[: bad.index("aero/qbar-psx")].count("\n") + 1
+    d = tmp_path / "737"
+    (d / "Engines").mkdir(parents=True)
+    (d / "737.xml").write_text(bad)
+    for f in (DATA / "737" / "Engines").iterdir():
+        (d / "Engines" / f.name).write_text(f.read_text())
+    with pytest.raises(aerolpv.DataError, match=rf"737.xml:{line}: <property>: unknown property 'aero/qbar-psx'"):
+        aerolpv.load_aircraft(str(d / "737.xml"))
+
+
+def run_cli(*args, cwd=None):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+def test_cli_trim_linearize_simulate_on_an_imported_jet(tmp_path):
+    row = reference_trims("737")[0]
+    speed, alt = row["vt_mps"], str(float(row["h_sl_ft"]) * 0.3048)
+    common = ["--aircraft", str(DATA / "737" / "737.xml"), "--fuel-fraction", row["set_fuel_fraction"]]
+    r = run_cli("trim", *common, "--speed", speed, "--altitude", alt, "--json")
+    assert r.returncode == 0, r.stderr
+    t = json.loads(r.stdout)
+    assert t["converged"] and t["mode"] == "conventional"
+    assert t["alpha_deg"] == pytest.approx(float(row["alpha_deg"]), abs=0.05)
+    r = run_cli("linearize", *common, "--speed", speed, "--altitude", alt, "--json")
+    assert r.returncode == 0, r.stderr
+    lin = json.loads(r.stdout)
+    assert np.asarray(lin["A"]).shape == (5, 5)
+    out = tmp_path / "run.csv"
+    r = run_cli("simulate", *common, "--speed", speed, "--altitude", alt, "--input", "elevator=step:1:-0.5",
+                "--duration", "20", "--out", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["status"] == "completed"
+    with open(out) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) > 100
+
+
+def test_cli_bad_aircraft_gives_one_line_exit_2_and_no_output(tmp_path):
+    out = tmp_path / "never.csv"
+    missing = tmp_path / "nothing.xml"
+    r = run_cli("simulate", "--aircraft", str(missing), "--speed", "200", "--altitude", "5000", "--out", str(out))
+    assert r.returncode == 2
+    assert r.stderr.strip().count("\n") == 0 and "no such file" in r.stderr
+    assert not out.exists()
+    r = run_cli("trim", "--aircraft", str(DATA / "737" / "737.xml"), "--speed", "200", "--altitude", "5000",
+                "--mode", "paper", "--alpha", "2")
+    assert r.returncode == 2 and "has no stabilizer" in r.stderr, r.stderr
+    r = run_cli("trim", "--aircraft", str(DATA / "737" / "737.xml"), "--speed", "200", "--altitude", "5000",
+                "--cr2144")
+    assert r.returncode == 2 and "Hanke" in r.stderr, r.stderr
+    r = run_cli("trim", "--aircraft", str(DATA / "737" / "737.xml"), "--speed", "200", "--altitude", "5000",
+                "--set", "fcs/x=abc")
+    assert r.returncode == 2 and "not a finite number" in r.stderr, r.stderr

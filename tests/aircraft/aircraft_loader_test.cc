@@ -9,6 +9,7 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "test_utilities/b747.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -30,12 +31,8 @@ TEST(AircraftLoader, LoadsTheBuiltInB747InSi) {
 class BrokenDataTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aerolpv_loader_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
     fs::copy(fs::path(AEROLPV_TEST_DATA_DIR) / "b747", dir_, fs::copy_options::recursive);
   }
-  void TearDown() override { fs::remove_all(dir_); }
   void write(const std::string& rel, const std::string& text) {
     std::ofstream(dir_ / rel) << text;
   }
@@ -47,7 +44,8 @@ class BrokenDataTest : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
+  const aerolpv::testing::TempDir tmp_{"loader"};  // unique, removed after the test
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(BrokenDataTest, MissingTableFileIsNamed) {

@@ -21,6 +21,7 @@
 #include "aerolpv/io/mat_export.h"
 #include "aerolpv/linear/linearize.h"
 #include "test_utilities/b747.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -29,18 +30,11 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using units::kDegToRad;
 
-/// A fresh temporary directory per test, removed afterwards.
+/// A fresh, unique temporary directory per test, removed afterwards.
 class ExportTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("aerolpv_export_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const aerolpv::testing::TempDir tmp_{"export_test"};
+  const fs::path dir_ = tmp_.path();
 };
 
 /// A 3 x 2 x 2 Jacobian grid around the paper's trim point.

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "aerolpv/lpv/lpv_norm.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv::lpv {
 namespace {
@@ -65,13 +66,13 @@ TEST(LpvFromExport, MatricesNamesGridAndMaskCarryOver) {
 
 TEST(LpvFromExport, ReadsTheJsonExport) {
   const LpvExport e = two_point_export();
-  const auto path = std::filesystem::temp_directory_path() / "aerolpv_lpv_from_export_test.json";
+  const aerolpv::testing::TempDir tmp("lpv_from_export");
+  const auto path = tmp / "export.json";
   {
     std::ofstream out(path);
     out << e.to_json().dump();
   }
   const GriddedLpvSystem s = read_lpv_system(path);
-  std::filesystem::remove(path);
   ASSERT_EQ(s.num_nodes(), 2);
   EXPECT_FALSE(s.active(1));
   EXPECT_TRUE(s.node(0).A.isApprox(Eigen::MatrixXd(e.a[0])));

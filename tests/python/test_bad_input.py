@@ -45,7 +45,7 @@ def test_bad_input_vector(aircraft):
         aircraft.derivatives(X_OK, [0.0, float("nan"), 1.0])
 
 
-def test_unknown_names(aircraft):
+def test_unknown_names(aircraft, tmp_path):
     with pytest.raises(ValueError, match="aero model 'full' is unknown"):
         aircraft.derivatives(X_OK, U_OK, aero="full")
     with pytest.raises(ValueError, match="aero must be"):
@@ -64,7 +64,7 @@ def test_unknown_names(aircraft):
         aerolpv.simulate(inputs=[1.0])
     with pytest.raises(ValueError, match="export format 'xls'"):
         aerolpv.lpv_export("jacobian-grid", alpha_deg=[2.0], speed_m_s=[203.0], altitude_m=[7000.0]).write(
-            "/tmp/x.xls", format="xls")
+            str(tmp_path / "x.xls"), format="xls")
 
 
 def test_out_of_range_arguments(aircraft):

@@ -12,6 +12,7 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/qlpv/qlpv_form_model.h"
 #include "qlpv/qlpv_test_support.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -119,7 +120,8 @@ TEST(QlpvFunction, QuasiLpvMatricesGiveTheRightHandSide) {
 
 TEST(QlpvFunction, ExportWritesFAndEpsPerGridPoint) {
   const FunctionDecomposition& d = default_model().decomposition();
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "aerolpv_qlpv_decomposition_test.csv";
+  const aerolpv::testing::TempDir tmp("qlpv_decomposition");
+  const std::filesystem::path file = tmp / "decomposition.csv";
   write_decomposition_csv(d, file);
   std::ifstream in(file);
   std::string header;
@@ -129,7 +131,6 @@ TEST(QlpvFunction, ExportWritesFAndEpsPerGridPoint) {
   size_t lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
   EXPECT_EQ(lines, d.size() * kNumStates);
-  std::filesystem::remove(file);
   const nlohmann::json j = d.to_json();
   EXPECT_EQ(j["f"].size(), d.size());
   EXPECT_EQ(j["eps"].size(), d.size());

@@ -18,6 +18,7 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/sdp/sdpa_format.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv::sdp {
 namespace {
@@ -161,8 +162,8 @@ TEST(SdpSolver, SdpaExportSolvedByCsdpMatchesDsdp) {
   }
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
-  const auto dir = std::filesystem::temp_directory_path() / "aerolpv_sdp_csdp_test";
-  std::filesystem::create_directories(dir);
+  const aerolpv::testing::TempDir tmp("sdp_csdp");  // unique, removed also on failure
+  const auto& dir = tmp.path();
   for (int trial = 0; trial < 4; ++trial) {
     // min trace(W P) s.t. A'P + PA + Q <= 0 for a random Hurwitz A.
     const int n = 2 + trial;
@@ -198,7 +199,6 @@ TEST(SdpSolver, SdpaExportSolvedByCsdpMatchesDsdp) {
     EXPECT_NEAR(c.dot(y), s.primal_objective, 1e-6 * std::max(1.0, std::abs(s.primal_objective)))
         << "trial " << trial;
   }
-  std::filesystem::remove_all(dir);
 }
 
 // The same kind of problems, and an LPV-sized one, solved by cvxopt
@@ -210,8 +210,8 @@ TEST(SdpSolver, SdpaExportSolvedByCvxoptMatchesDsdp) {
   }
   std::mt19937 rng(5);
   std::normal_distribution<double> g;
-  const auto dir = std::filesystem::temp_directory_path() / "aerolpv_sdp_cvxopt_test";
-  std::filesystem::create_directories(dir);
+  const aerolpv::testing::TempDir tmp("sdp_cvxopt");  // unique, removed also on failure
+  const auto& dir = tmp.path();
   for (int trial = 0; trial < 3; ++trial) {
     // min gamma s.t. the bounded real lemma of a random stable system with a
     // constant P: gamma is its H-infinity norm (checked in tests/lpv too).
@@ -258,7 +258,6 @@ TEST(SdpSolver, SdpaExportSolvedByCvxoptMatchesDsdp) {
     ASSERT_EQ(status, "optimal") << buf;
     EXPECT_NEAR(s.primal_objective, objective, 1e-5 * std::max(1.0, std::abs(objective))) << "trial " << trial;
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

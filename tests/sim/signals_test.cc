@@ -14,6 +14,7 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -257,14 +258,6 @@ TEST(SignalGrammar, ErrorsQuoteTheOffendingToken) {
 
 class SignalCsv : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("aerolpv_signal_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::filesystem::path Write(const std::string& name, const std::string& text) {
     const std::filesystem::path p = dir_ / name;
@@ -287,7 +280,8 @@ class SignalCsv : public ::testing::Test {
     }
   }
 
-  std::filesystem::path dir_;
+  const aerolpv::testing::TempDir tmp_{"signal_test"};  // unique, removed after the test
+  const std::filesystem::path dir_ = tmp_.path();
 };
 
 TEST_F(SignalCsv, ReadsSeriesWithCommentsAndInterpolates) {

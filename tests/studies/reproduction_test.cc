@@ -23,6 +23,7 @@
 #include "marcos_balas_2001/paper_data.h"
 #include "marcos_balas_2001/report.h"
 #include "test_utilities/b747.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -38,12 +39,6 @@ const PaperData& paper() {
   return p;
 }
 
-fs::path scratch(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("aerolpv_repro_test_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -75,7 +70,8 @@ TEST(PaperData, ReadsTheTablesAndExperimentsFromTheDataDir) {
 }
 
 TEST(PaperData, MalformedFilesAreDataErrorsNamingTheFile) {
-  const fs::path d = scratch("paper");
+  const aerolpv::testing::TempDir tmp("repro_test_paper");  // unique, removed also on failure
+  const fs::path& d = tmp.path();
   fs::copy_file(fs::path(AEROLPV_TEST_DATA_DIR) / "paper" / "marcos_balas_2001_experiments.json",
                 d / "marcos_balas_2001_experiments.json");
   {
@@ -89,7 +85,6 @@ TEST(PaperData, MalformedFilesAreDataErrorsNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find("marcos_balas_2001_table3.csv:2"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_paper_data(d / "missing"), DataError);
-  fs::remove_all(d);
 }
 
 TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
@@ -132,7 +127,8 @@ TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
   const std::string json = r.results_json().dump();
   EXPECT_FALSE(has_nan_text(json));
 
-  const fs::path dir = scratch("failing");
+  const aerolpv::testing::TempDir tmp("repro_test_failing");
+  const fs::path& dir = tmp.path();
   write_reproduction_data(r, *test::b747(), dir);
   ReportOptions ro;
   ro.figures_note = "plotting skipped in this test";
@@ -147,7 +143,6 @@ TEST(Reproduction, AFailingExperimentIsReportedAndTheRestStillRuns) {
   EXPECT_TRUE(fs::exists(dir / "tables" / "table3.csv"));
   EXPECT_TRUE(fs::exists(dir / "data" / "state_defl1.csv"));
   EXPECT_FALSE(fs::exists(dir / "data" / "no-such-model_defl1.csv"));  // nothing simulated, no CSV
-  fs::remove_all(dir);
 }
 
 TEST(Reproduction, ResultsAreIdenticalForAnyThreadCount) {

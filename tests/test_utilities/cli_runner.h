@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_utilities/temp_dir.h"
+
 namespace aerolpv::testing {
 
 struct CliRun {
@@ -22,19 +24,11 @@ struct CliRun {
   std::string err;
 };
 
-/// A directory of this test process, created on first use and removed at exit.
+/// A unique directory of this test process (mkdtemp), created on first use
+/// and removed at exit.
 inline std::filesystem::path cli_scratch_dir() {
-  struct Scratch {
-    std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("aerolpv_cli_test_" + std::to_string(::getpid()));
-    Scratch() { std::filesystem::create_directories(dir); }
-    ~Scratch() {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-    }
-  };
-  static const Scratch scratch;
-  return scratch.dir;
+  static const TempDir scratch("cli_test");
+  return scratch.path();
 }
 
 inline std::string slurp(const std::filesystem::path& p) {

@@ -15,7 +15,9 @@ loaded, and there are as many images as figures in OUT_DIR/results.json (all
 eight for a full run), and the two error tables are in the page.
 
 Exit status: 0 pass, 1 fail (with the reason), 2 usage error, 77 skipped
-because no Chromium is installed (ctest SKIP_RETURN_CODE).
+because no Chromium is installed (ctest SKIP_RETURN_CODE) -- except under CI
+(the environment variable CI set, to any value), where a missing Chromium is
+a failure (1), as for every test that needs a tool.
 """
 
 import argparse
@@ -94,6 +96,12 @@ def main():
         ap.error("give either OUT_DIR or --aerolpv PATH")
     chromium = find_chromium()
     if chromium is None:
+        # The tests' one rule for skips: under CI (CI set, to any value) a
+        # missing tool is a failure; elsewhere a skip that says why.
+        if os.environ.get("CI") is not None:
+            print("check_report_html: FAILED: no chromium on PATH, and CI "
+                  f"(CI={os.environ['CI']!r}) must run this check (scripts/setup.sh installs Debian's chromium)")
+            return 1
         print("check_report_html: SKIPPED: no chromium on PATH (scripts/setup.sh installs Debian's chromium)")
         return 77
     tmp = None

@@ -25,14 +25,20 @@ add_dependencies(aerolpv_tests aerolpv_cli)
 if(AEROLPV_SANITIZE)
   target_compile_definitions(aerolpv_tests PRIVATE AEROLPV_SANITIZED=1)
 endif()
+if(AEROLPV_BUILD_PYTHON)  # the build tree has python/aerolpv (plotting must work)
+  target_compile_definitions(aerolpv_tests PRIVATE AEROLPV_TEST_HAVE_PYTHON=1)
+endif()
 gtest_discover_tests(aerolpv_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Python tests (tests/python, pytest) against the in-tree build of the
-# package (build/python), never an installed copy; the Octave checks skip
-# when octave is absent, except under CI (CI=true), where they fail.
+# package (build/python), never an installed copy. One rule for skips (C++,
+# Python and scripts alike; docs/validation.md "Skips"): a test that needs a
+# missing tool (octave, csdp, cvxopt, chromium) skips with its reason, except
+# under CI (the environment variable CI set, to any value), where it fails.
+# -rsx prints every skip's and expected failure's reason in pytest's summary.
 if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
   add_test(NAME python_tests
-    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+    COMMAND /usr/bin/python3 -m pytest -q -rsx -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python_tests PROPERTIES
     TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AEROLPV_CLI=$<TARGET_FILE:aerolpv_cli>;AEROLPV_DATA_DIR=${CMAKE_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")
@@ -45,11 +51,19 @@ if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
+# No test that cannot fail (issue 28): every TEST/TEST_F/TEST_P/property body
+# in tests/**/*.cc and every test_* function in tests/python and
+# tests/packaging has an assertion (or an asserting helper, or a documented
+# "no assertion: <why>" comment), and no test writes to a fixed temporary path;
+# the checker first checks itself on known good and bad cases. About 1 s.
+add_test(NAME test_assertions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_test_assertions.py ${PROJECT_SOURCE_DIR})
+
 # No two folders of the library include each other (issue 11), and no library
 # folder includes studies/.
 add_test(NAME include_cycles COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_include_cycles.py ${PROJECT_SOURCE_DIR})
 
-# The reproduction report opens in headless Chromium with all figures loaded (scripts/check_report_html.py; 77 = no chromium).
+# The reproduction report opens in headless Chromium with all figures loaded
+# (scripts/check_report_html.py; 77 = no chromium, a skip -- a failure under CI).
 add_test(NAME reproduce_report_html COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_report_html.py --aerolpv $<TARGET_FILE:aerolpv_cli>)
 set_tests_properties(reproduce_report_html PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 
@@ -60,7 +74,7 @@ set_tests_properties(reproduce_report_html PROPERTIES TIMEOUT 900 SKIP_RETURN_CO
 if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
   foreach(name version downstream deb)
     add_test(NAME packaging_${name}
-      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_${name}.py)
+      COMMAND /usr/bin/python3 -m pytest -q -rsx -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_${name}.py)
     set_tests_properties(packaging_${name} PROPERTIES
       TIMEOUT 900
       ENVIRONMENT "AEROLPV_SOURCE_DIR=${PROJECT_SOURCE_DIR};AEROLPV_BUILD_DIR=${PROJECT_BINARY_DIR};AEROLPV_CLI=$<TARGET_FILE:aerolpv_cli>;PYTHONPATH=${PROJECT_BINARY_DIR}/python;AEROLPV_DATA_DIR=${PROJECT_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${PROJECT_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")

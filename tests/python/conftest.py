@@ -14,6 +14,21 @@ import pytest  # noqa: E402
 
 import aerolpv  # noqa: E402
 
+def in_ci():
+    """The one rule for skips (the C++ side is tests/test_utilities/tool_guard.h):
+    under CI -- the environment variable CI set, to any value -- a missing tool
+    is a failure; elsewhere the test skips, saying why."""
+    return os.environ.get("CI") is not None
+
+
+def missing_tool(what, install):
+    """Fails (under CI) or skips (elsewhere) a test because `what` is missing;
+    `install` says where it comes from (e.g. "scripts/setup.sh installs octave")."""
+    if in_ci():
+        pytest.fail(f"{what} is not installed, and CI (CI={os.environ['CI']!r}) must run this test ({install})")
+    pytest.skip(f"{what} is not installed ({install}); outside CI this test skips")
+
+
 #: The paper's flight point and deflections (Marcos & Balas 2001, Table 1).
 PAPER_POINT = dict(alpha_deg=2.29, speed_m_s=203.0, altitude_m=7000.0)
 

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import aerolpv as a
+from conftest import missing_tool
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -118,7 +119,10 @@ def test_options_classes_come_from_the_schema():
 
 
 def test_lpv_system_files_read_by_scipy_and_back(tmp_path):
-    scipy_io = pytest.importorskip("scipy.io")
+    try:
+        import scipy.io as scipy_io
+    except ImportError:
+        missing_tool("scipy (python3-scipy)", "scripts/setup.sh installs python3-scipy")
     s = delta_commutator()
     a.write_lpv_system(s, str(tmp_path / "d.mat"))
     a.write_lpv_system(s, str(tmp_path / "d.json"))

@@ -8,7 +8,8 @@ and the LPVTools snippet of docs/export.md runs with stand-ins for LPVTools'
 `rgrid`, `pmat` and `pss` (those three need MATLAB).
 
 scripts/setup.sh installs octave and octave-control. Without them these tests
-skip on a developer's machine, and fail under CI (CI=true)."""
+skip on a developer's machine, and fail under CI (CI set to any value;
+conftest.missing_tool)."""
 import json
 import os
 import re
@@ -21,15 +22,14 @@ import pytest
 from scipy.optimize import linear_sum_assignment
 
 import aerolpv
+from conftest import missing_tool
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 MODELS = ["jacobian-grid", "state", "function"]
 
 
 def _missing(what):
-    if os.environ.get("CI") == "true":
-        pytest.fail(f"{what} is not installed, and CI must run the Octave tests (scripts/setup.sh installs it)")
-    pytest.skip(f"{what} is not installed")
+    missing_tool(what, f"scripts/setup.sh installs {what}")
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,8 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import missing_tool
+
 
 def plot(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "aerolpv.plot", *map(str, args)], capture_output=True, text=True,
@@ -118,7 +120,15 @@ def test_bad_arguments_exit_2(args):
 
 # The CLI runs these subcommands (apps/aerolpv/cli_common.h, plot_command).
 CLI = os.environ.get("AEROLPV_CLI")
-needs_cli = pytest.mark.skipif(not CLI, reason="AEROLPV_CLI not set (ctest sets it)")
+
+
+@pytest.fixture
+def require_cli():
+    if not CLI:
+        missing_tool("the aerolpv CLI (AEROLPV_CLI)", "ctest sets AEROLPV_CLI to the built binary")
+
+
+needs_cli = pytest.mark.usefixtures("require_cli")
 TINY_MAP = ["--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", "7000", "--no-progress"]
 
 

@@ -75,8 +75,13 @@ TEST(LpvCli, SynthesizeWritesAControllerThatIsVerifiedAgainAfterReadingItBack) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "verified");
   EXPECT_EQ(nlohmann::json::parse(testing::slurp(report)), j);
-  // The same problem through the library gives the same gamma.
+  // The same problem through the library gives the same gamma (the same DSDP
+  // solves, so to rounding), and the same status.
   const auto p = lpv::read_synthesis_problem(fixture("rotation_state_feedback.json"));
+  const lpv::SynthesisResult lib = lpv::solve_synthesis_problem(p);
+  ASSERT_TRUE(lib.ok()) << lib.message;
+  EXPECT_NEAR(j["gamma"].get<double>(), lib.gamma, 1e-9 * lib.gamma);
+  EXPECT_NEAR(j["gamma_optimal"].get<double>(), lib.gamma_optimal, 1e-9 * lib.gamma_optimal);
   // Read the controller back and close the loop at every node and rate vertex:
   // stable, and no frozen-parameter norm above the reported gamma.
   const lpv::GriddedLpvSystem K = lpv::read_lpv_system_file(out);

@@ -68,7 +68,9 @@ inline FiniteDifferenceJacobian central_differences(
 /// (R_i the row's largest |J_ik| s_k, s_j the column's scale: 1e-9 of the
 /// row's typical contribution, the rounding level of the stencil). Returns
 /// the number of kink entries skipped; adds a failure for each mismatch.
-inline int expect_jacobians_match(const StateMatrix& a, const InputMatrix& b, const FiniteDifferenceJacobian& fd,
+/// [[nodiscard]]: every caller bounds the skipped share (kink_share below),
+/// so that a test cannot pass having skipped everything (issue 28).
+[[nodiscard]] inline int expect_jacobians_match(const StateMatrix& a, const InputMatrix& b, const FiniteDifferenceJacobian& fd,
                                   double rel_tol, const std::string& where) {
   Eigen::Matrix<double, kNumStates, kNumStates + kNumInputs> ad;
   ad << a, b;
@@ -88,5 +90,17 @@ inline int expect_jacobians_match(const StateMatrix& a, const InputMatrix& b, co
   }
   return kinks;
 }
+
+/// The share of the [A B] entries (40 per point) skipped as kinks over
+/// `points` comparisons. The bounds the callers assert: at random points,
+/// where a table breakpoint falls inside a +-2e-5-of-scale stencil with a
+/// probability of order 1e-4 per axis, at most one entry per point on
+/// average (1/40); at level-flight trims, where the stencil's kink test also
+/// flags the theta column (cos(theta - alpha) has a smooth maximum at theta =
+/// alpha: one-sided slopes of opposite sign about zero), at most that column
+/// plus one entry per point (6/40).
+inline double kink_share(int kinks, int points) { return kinks / (40.0 * points); }
+inline constexpr double kMaxKinkShareRandomPoints = 1.0 / 40.0;
+inline constexpr double kMaxKinkShareLevelTrims = 6.0 / 40.0;
 
 }  // namespace aerolpv::test

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/linear/linearize.h"
 
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -47,6 +48,9 @@ TEST(LinearLinearize, MatchesCentralDifferencesAtRandomPoints) {
     EXPECT_LT((lin.xdot0 - f(x, u)).norm(), 1e-14 * (1.0 + f(x, u).norm()));
   }
   EXPECT_LE(kinks, 20) << "too many table breakpoints inside the stencils";
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks, 40 * 40,
+              test::kink_share(kinks, 40), test::kMaxKinkShareRandomPoints);
+  EXPECT_LE(test::kink_share(kinks, 40), test::kMaxKinkShareRandomPoints);
 }
 
 TEST(LinearLinearize, MatchesCentralDifferencesAtTrimPoints) {
@@ -57,14 +61,18 @@ TEST(LinearLinearize, MatchesCentralDifferencesAtTrimPoints) {
   };
   const double points[][3] = {{2.29, 203.0, 7000.0}, {4.5, 185.0, 9000.0}, {5.5, 195.0, 10000.0},
                               {1.0, 230.0, 6000.0},  {3.0, 190.0, 7000.0}};
+  int kinks = 0;
   for (const auto& p : points) {
     const LinearModel lin = linearize_at_trim(ac, aero, p[0] * kDegToRad, p[1], p[2]);
     ASSERT_TRUE(lin.trim.has_value());
     ASSERT_TRUE(lin.trim->converged) << lin.trim->message;
     EXPECT_TRUE(lin.is_equilibrium(ac));
-    test::expect_jacobians_match(lin.a, lin.b, test::central_differences(f, lin.x0, lin.u0), 1e-6,
-                                 fmt::format("trim ({}, {}, {})", p[0], p[1], p[2]));
+    kinks += test::expect_jacobians_match(lin.a, lin.b, test::central_differences(f, lin.x0, lin.u0), 1e-6,
+                                          fmt::format("trim ({}, {}, {})", p[0], p[1], p[2]));
   }
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks, 40 * 5,
+              test::kink_share(kinks, 5), test::kMaxKinkShareLevelTrims);
+  EXPECT_LE(test::kink_share(kinks, 5), test::kMaxKinkShareLevelTrims) << kinks << " entries skipped as kinks";
 }
 
 TEST(LinearLinearize, PaperTrimPointIsAnEquilibrium) {
@@ -149,14 +157,18 @@ TEST(LinearLinearize, CompleteAeroModelMatchesCentralDifferences) {
     return longitudinal_derivatives<double>(ac, aero, x, u);
   };
   std::mt19937 rng(7);
+  int kinks = 0;
   for (int k = 0; k < 10; ++k) {
     StateVectord x;
     InputVectord u;
     random_point(rng, x, u);
     const LinearModel lin = linearize(ac, aero, x, u);
-    test::expect_jacobians_match(lin.a, lin.b, test::central_differences(f, x, u), 1e-6,
-                                 "complete model, point " + std::to_string(k));
+    kinks += test::expect_jacobians_match(lin.a, lin.b, test::central_differences(f, x, u), 1e-6,
+                                          "complete model, point " + std::to_string(k));
   }
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks, 40 * 10,
+              test::kink_share(kinks, 10), test::kMaxKinkShareRandomPoints);
+  EXPECT_LE(test::kink_share(kinks, 10), test::kMaxKinkShareRandomPoints) << kinks << " entries skipped as kinks";
 }
 
 }  // namespace

@@ -113,6 +113,11 @@ void check_ad_against_fd(AeroModelKind kind) {
     for (int i = 0; i < kNumStates; ++i) RC_ASSERT(std::abs(ad(i) - fd(i)) <= tolerance(i, 1e-6));
   }
   RC_TAG(compared == kNumStates + kNumInputs ? "all 8 directions compared" : "a direction skipped (kink)");
+  // A bound on the skipped share (issue 28): one table breakpoint inside the
+  // stencil skips the directions that move its argument, at most two (V and
+  // h both move Mach); two breakpoints inside one point's tiny stencils at
+  // once would be a coincidence of order 1e-8. So at most 2 of 8 skipped.
+  RC_ASSERT(compared >= kNumStates + kNumInputs - 2);
 }
 
 AEROLPV_PROP(PropertyModel, ReducedAdJacobianEqualsCentralDifferences, 1000, ()) {

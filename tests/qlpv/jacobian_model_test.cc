@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/jacobian_model.h"
 
+#include <cstdio>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -87,13 +88,18 @@ TEST(QlpvJacobian, JacobiansMatchCentralDifferencesAtRetrimmedPoints) {
     return longitudinal_derivatives<double>(*ac, {}, xx, uu);
   };
   std::mt19937 rng(17);
+  int kinks = 0;
   for (int k = 0; k < 8; ++k) {
     const TrimResult t = test::random_acceptable_trim(rng);
     const JacobianModel::Linearization lin = model.linearization_at(
         Eigen::Vector3d(t.state.alpha_rad, t.state.speed_m_s, t.state.altitude_m));
-    test::expect_jacobians_match(lin.jacobians.a, lin.jacobians.b, test::central_differences(f, lin.x_eq, lin.u_eq),
-                                 1e-6, "jacobian model " + std::to_string(k));
+    kinks += test::expect_jacobians_match(lin.jacobians.a, lin.jacobians.b,
+                                          test::central_differences(f, lin.x_eq, lin.u_eq), 1e-6,
+                                          "jacobian model " + std::to_string(k));
   }
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks, 40 * 8,
+              test::kink_share(kinks, 8), test::kMaxKinkShareLevelTrims);
+  EXPECT_LE(test::kink_share(kinks, 8), test::kMaxKinkShareLevelTrims) << kinks << " entries skipped as kinks";
 }
 
 TEST(QlpvJacobian, CoincidesWithStateTransformationForConvergedTrims) {

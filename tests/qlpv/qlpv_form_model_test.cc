@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/qlpv_form_model.h"
 
+#include <cstdio>
 #include <cmath>
 #include <random>
 #include <string>
@@ -189,6 +190,7 @@ TEST(QlpvForm, MatricesAndJacobiansMatchCentralDifferences) {
   const Aircraft& ac = *test::b747();
   const AeroOptions aero;
   std::mt19937 rng(13);
+  int kinks_j = 0, kinks_m = 0;
   for (int k = 0; k < 30; ++k) {
     StateVectord x;
     InputVectord u;
@@ -199,14 +201,20 @@ TEST(QlpvForm, MatricesAndJacobiansMatchCentralDifferences) {
     };
     const test::FiniteDifferenceJacobian fd = test::central_differences(f, x, u);
     const ModelJacobians j = qlpv_form_jacobians(ac, aero, x, u, theta_eq, q_eq);
-    test::expect_jacobians_match(j.a, j.b, fd, 1e-6, "qlpv-form jacobian " + std::to_string(k));
+    kinks_j += test::expect_jacobians_match(j.a, j.b, fd, 1e-6, "qlpv-form jacobian " + std::to_string(k));
     // The eq. (31) matrices are the (q, theta, u) columns.
     const Eigen::Vector3d z(x(StateIndex::kAlpha), x(StateIndex::kSpeed), x(StateIndex::kAltitude));
     const QlpvFormMatrices m = qlpv_form_matrices(ac, aero, z, theta_eq, q_eq, u);
     test::FiniteDifferenceJacobian g = fd;
     for (int c : {StateIndex::kAlpha, StateIndex::kSpeed, StateIndex::kAltitude}) g.j.col(c).setZero();
-    test::expect_jacobians_match(m.a, m.b, g, 1e-6, "qlpv-form matrices " + std::to_string(k));
+    kinks_m += test::expect_jacobians_match(m.a, m.b, g, 1e-6, "qlpv-form matrices " + std::to_string(k));
   }
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks_j, 40 * 30,
+              test::kink_share(kinks_j, 30), test::kMaxKinkShareRandomPoints);
+  EXPECT_LE(test::kink_share(kinks_j, 30), test::kMaxKinkShareRandomPoints) << kinks_j << " skipped as kinks";
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks_m, 40 * 30,
+              test::kink_share(kinks_m, 30), test::kMaxKinkShareRandomPoints);
+  EXPECT_LE(test::kink_share(kinks_m, 30), test::kMaxKinkShareRandomPoints) << kinks_m << " skipped as kinks";
 }
 
 TEST(QlpvForm, ModelNameAndBadInput) {

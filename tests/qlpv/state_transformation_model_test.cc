@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/state_transformation_model.h"
 
+#include <cstdio>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -85,6 +86,7 @@ TEST(QlpvState, PartitionsMatchCentralDifferencesOfTheNonlinearModel) {
     return longitudinal_derivatives<double>(*ac, {}, xx, uu);
   };
   std::mt19937 rng(6);
+  int kinks = 0;
   for (int k = 0; k < 8; ++k) {
     const TrimResult t = test::random_acceptable_trim(rng);
     const StateTransformationMatrices m =
@@ -105,12 +107,15 @@ TEST(QlpvState, PartitionsMatchCentralDifferencesOfTheNonlinearModel) {
     }
     test::FiniteDifferenceJacobian g = fd;
     for (int c : zs) g.j.col(c).setZero();
-    test::expect_jacobians_match(a, b, g, 1e-6, fmt::format("state transformation {}", k));
+    kinks += test::expect_jacobians_match(a, b, g, 1e-6, fmt::format("state transformation {}", k));
     // Eq. (7) transformed matrices: the theta row loses dtheta_eq/dalpha times the alpha row.
     EXPECT_LT((m.a22_transformed().row(1) - (m.a22.row(1) - m.a12.row(0))).norm(), 1e-15);
     EXPECT_LT((m.b2_transformed().row(1) - (m.b2.row(1) - m.b1.row(0))).norm(), 1e-15);
     EXPECT_EQ(m.a22_transformed().row(0), m.a22.row(0));
   }
+  std::printf("[kinks] %d of %d entries skipped (share %.4f, bound %.4f)\n", kinks, 40 * 8,
+              test::kink_share(kinks, 8), test::kMaxKinkShareLevelTrims);
+  EXPECT_LE(test::kink_share(kinks, 8), test::kMaxKinkShareLevelTrims) << kinks << " entries skipped as kinks";
 }
 
 TEST(QlpvState, StopPolicyOutsideTheTrimMap) {

@@ -6,7 +6,8 @@
 // complete model trimmed at each Table IX-3 condition (weight, cg, Iyy,
 // elevator 0). The bounds asserted are the issue-14 targets where they are
 // met and the measured shortfall where not (docs/validation.md, "Dynamics").
-// Run with --gtest_filter=Cr2144Dynamics* to print the rows.
+// Run with --gtest_also_run_disabled_tests
+// --gtest_filter=Cr2144Dynamics.DISABLED_PrintTables to print the rows.
 
 #include <cmath>
 #include <iostream>
@@ -166,7 +167,12 @@ void print_table(const char* title, const AeroOptions& aero) {
   for (const test::Cr2144Condition& c : test::cr2144_clean_conditions()) print(build(c, aero));
 }
 
-TEST(Cr2144Dynamics, PrintTables) {
+// Out of the suite (issue 28): it prints the tables docs/validation.md quotes
+// and asserts nothing itself; the values it prints are asserted by the other
+// Cr2144Dynamics tests. Run it by hand:
+//   aerolpv_tests --gtest_also_run_disabled_tests --gtest_filter=Cr2144Dynamics.DISABLED_PrintTables
+// no assertion: a printout for the docs, disabled (run by hand, above).
+TEST(Cr2144Dynamics, DISABLED_PrintTables) {
   print_table("complete model as published", as_published());
   AeroOptions v = as_published();
   v.load_factor_terms = false;
@@ -182,14 +188,17 @@ TEST(Cr2144Dynamics, PrintTables) {
 /// The published short period of FC9 is Etkin & Reid's textbook 747 case
 /// (40,000 ft, M 0.80): the construction from the sheets reproduces it.
 TEST(Cr2144Dynamics, PublishedModesFromTheSheetsMatchTheTextbookAtFc9) {
+  bool found = false;
   for (const test::Cr2144Condition& c : test::cr2144_clean_conditions()) {
     if (c.fc != 9) continue;
+    found = true;
     const Row r = build(c, as_published());
     EXPECT_NEAR(r.published.short_period.natural_frequency_rad_s, 0.96, 0.02);
     EXPECT_NEAR(r.published.short_period.damping_ratio, 0.38, 0.02);
     EXPECT_NEAR(r.published.phugoid.natural_frequency_rad_s, 0.069, 0.003);
     EXPECT_NEAR(r.published.phugoid.damping_ratio, 0.050, 0.005);
   }
+  EXPECT_TRUE(found) << "FC9 is missing from the CR-2144 clean conditions";
 }
 
 /// Relative error of ours against published, or NaN if ours is not a pair.

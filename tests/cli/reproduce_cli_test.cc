@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -78,6 +80,57 @@ TEST(ReproduceCli, WritesEveryFigureTableAndReport) {
   const std::set<std::string> verdicts = {"holds", "partly holds", "does not hold", "not evaluated"};
   ASSERT_EQ(j["claims"].size(), 5u);
   for (const auto& c : j["claims"]) EXPECT_TRUE(verdicts.count(c["verdict"].get<std::string>())) << c.dump();
+  // Pinned (docs/reproduction.md, "Claims, one by one"): every experiment but
+  // Table 4 succeeds; Table 4 is partial because Function Substitution model 3
+  // cannot be built with this data (its Table 2 trim point needs more thrust
+  // than the engines have). A change of any status shows here.
+  std::map<std::string, std::string> experiment_status;
+  for (const auto& e : j["experiments"]) experiment_status[e["id"].get<std::string>()] = e["status"].get<std::string>();
+  for (const char* id : {"fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "table3"}) {
+    EXPECT_EQ(experiment_status[id], "ok") << id;
+  }
+  EXPECT_EQ(experiment_status["table4"], "partial");
+  // The five verdicts, each against the paper's claim (data/paper/
+  // marcos_balas_2001_experiments.json): claim 1 holds; claims 2, 4, 5 partly
+  // hold; claim 3 (only Function Substitution follows the strong doublet) is
+  // a KNOWN FAILURE: it does not hold with this data set (docs/qlpv.md §6).
+  std::map<std::string, std::string> verdict;
+  for (const auto& c : j["claims"]) verdict[c["id"].get<std::string>()] = c["verdict"].get<std::string>();
+  EXPECT_EQ(verdict["inside_map_all_track"], "holds");
+  EXPECT_EQ(verdict["state_jacobian_close"], "partly holds");
+  EXPECT_EQ(verdict["strong_only_function"], "does not hold") << "KNOWN FAILURE of the paper's claim 3; if it "
+                                                                 "holds now, update docs/reproduction.md";
+  EXPECT_EQ(verdict["function_points_similar"], "partly holds");
+  EXPECT_EQ(verdict["retrim_slow"], "partly holds");
+  // Table 3 against the paper's (data/paper/marcos_balas_2001_table3.csv, from
+  // the paper's Table 3): each sum J within one decade of the paper's, except
+  // the known failures, asserted as misses of their documented size
+  // (docs/reproduction.md, "Table 3 and Table 4"): deflection 2, where the
+  // paper's J of every model is three decades above its deflections 1 and 3
+  // and ours is 2.8-4.2 decades below the paper's; and the Jacobian's
+  // deflection 3, 1.03 decades above.
+  int compared = 0;
+  for (const auto& row : j["table3"]) {
+    const std::string model = row["model"].get<std::string>();
+    const std::string defl = row["deflection"].is_string() ? row["deflection"].get<std::string>()
+                                                           : std::to_string(row["deflection"].get<int>());
+    ASSERT_TRUE(row["ours"]["sum"].is_number() && row["paper"]["sum"].is_number()) << row.dump();
+    const double decades = std::log10(row["ours"]["sum"].get<double>() / row["paper"]["sum"].get<double>());
+    const std::string what = model + " deflection " + defl;
+    ++compared;
+    if (defl == "2") {
+      EXPECT_LT(decades, -1.0) << "KNOWN FAILURE (deflection 2, paper's J three decades high) fixed? " << what;
+      EXPECT_GT(decades, -5.0) << what;
+      std::printf("[KNOWN FAILURE] Table 3 %s: %.2f decades from the paper's (band: +-1)\n", what.c_str(), decades);
+    } else if (model == "jacobian" && defl == "3") {
+      EXPECT_GT(decades, 1.0) << "KNOWN FAILURE fixed? " << what;
+      EXPECT_LT(decades, 1.5) << what;
+      std::printf("[KNOWN FAILURE] Table 3 %s: %.2f decades from the paper's (band: +-1)\n", what.c_str(), decades);
+    } else {
+      EXPECT_LE(std::abs(decades), 1.0) << what << ": " << decades << " decades from the paper's";
+    }
+  }
+  EXPECT_EQ(compared, 9);
   EXPECT_EQ(j["table3"].size(), 9u);
   EXPECT_EQ(j["table4"].size(), 9u);
   // Our values beside the paper's.

@@ -141,6 +141,24 @@ TEST(ModalAnalysis, PaperPointModesArePlausible) {
   EXPECT_LT(m.phugoid.damping_ratio, 0.1);
   EXPECT_GT(m.phugoid.participation(StateIndex::kSpeed) + m.phugoid.participation(StateIndex::kPitch), 0.8);
   EXPECT_TRUE(std::isfinite(m.phugoid.time_to_half_s));
+  // Against the classical approximations (issue 28):
+  // * short period: the (alpha, q) block of A (Z_alpha, M_alpha, M_q with the
+  //   speed and attitude frozen) gives omega_n and zeta within 5 %;
+  // * phugoid: Lanchester's omega_n = sqrt(2) g / V (constant alpha, no drag,
+  //   thrust or compressibility effects, no density gradient) within 15 %,
+  //   the accuracy usually quoted for jet transports (here +9 %: the density
+  //   gradient of the altitude state stiffens it, docs/validation.md).
+  {
+    const StateMatrix a = paper_point_a();
+    const Eigen::EigenSolver<Eigen::Matrix2d> es(Eigen::Matrix2d(a.block<2, 2>(StateIndex::kAlpha, StateIndex::kAlpha)));
+    const Complex l = es.eigenvalues()(0);
+    EXPECT_NEAR(m.short_period.natural_frequency_rad_s, std::abs(l), 0.05 * std::abs(l));
+    EXPECT_NEAR(m.short_period.damping_ratio, -l.real() / std::abs(l), 0.05 * -l.real() / std::abs(l));
+    const double lanchester = std::sqrt(2.0) * units::kStandardGravity / 203.0;
+    EXPECT_NEAR(m.phugoid.natural_frequency_rad_s, lanchester, 0.15 * lanchester);
+    EXPECT_NEAR(m.phugoid.period_s, 2.0 * 3.14159265358979323846 / lanchester,
+                0.15 * 2.0 * 3.14159265358979323846 / lanchester);
+  }
   // Height mode: real, near zero, dominated by h; stable or unstable.
   ASSERT_EQ(m.height.eigenvalues.size(), 1u);
   EXPECT_EQ(m.height.eigenvalues[0].imag(), 0.0);

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 """The three quasi-LPV builders from Python, and the paper's claims they reproduce."""
+import functools
 import math
 
 import numpy as np
@@ -83,16 +84,41 @@ def test_make_model_options_and_errors(aircraft):
         aerolpv.make_model("jacobian", aircraft, trim_failure_policy="halt")
 
 
+@functools.lru_cache(maxsize=None)
+def paper_error_sums(deflection):
+    """Sum J of the Jacobian, State and Function models against the nonlinear
+    run for one of the paper's deflections (shared by the two tests below)."""
+    inputs = aerolpv.PAPER_DEFLECTIONS[deflection]
+    runs = {name: aerolpv.simulate(name, **PAPER_POINT, inputs=inputs, duration_s=60)
+            for name in ("nonlinear", "jacobian", "state", "function")}
+    assert all(r.completed for r in runs.values())
+    return {name: aerolpv.error_index(runs["nonlinear"], runs[name]).sum for name in ("jacobian", "state", "function")}
+
+
 @pytest.mark.parametrize("deflection, ratio", [(1, 10.0), (3, 2.0)])
 def test_paper_claims_inside_the_trim_map(deflection, ratio):
     """State and Jacobian models are nearly equal and closer to the nonlinear model
     than Function Substitution (the paper's Table 3, deflections 1 and 3; the
     paper's ratio is about 100, ours is about 170 for deflection 1 and 3 for
-    deflection 3: see docs/python.md)."""
-    inputs = aerolpv.PAPER_DEFLECTIONS[deflection]
-    runs = {name: aerolpv.simulate(name, **PAPER_POINT, inputs=inputs, duration_s=60)
-            for name in ("nonlinear", "jacobian", "state", "function")}
-    assert all(r.completed for r in runs.values())
-    j = {name: aerolpv.error_index(runs["nonlinear"], runs[name]).sum for name in ("jacobian", "state", "function")}
+    deflection 3: see docs/python.md). Regression floors; the paper's claim
+    itself is the next test."""
+    j = paper_error_sums(deflection)
     assert j["jacobian"] == pytest.approx(j["state"], rel=1e-3)
     assert j["function"] > ratio * j["state"]
+
+
+@pytest.mark.parametrize("deflection", [
+    1,
+    pytest.param(3, marks=pytest.mark.xfail(
+        strict=True, reason="KNOWN FAILURE of the paper's claim for deflection 3 (thrust step): Function "
+        "Substitution is only ~0.5 decades worse than State/Jacobian here (J 1.05e-3 vs 3.15e-4), not the "
+        "paper's ~2 (docs/reproduction.md, claim 2: partly holds)")),
+])
+def test_paper_claim_state_two_decades_closer_than_function(deflection):
+    """The paper's claim 2 (Section 6, Table 3): State Transformation and Jacobian
+    are about two orders of magnitude closer to the nonlinear model than
+    Function Substitution for deflections 1 and 3 -- with the reproduction's
+    criterion (docs/reproduction.md): a gap of 1 to 3 decades in sum J."""
+    j = paper_error_sums(deflection)
+    gap = math.log10(j["function"] / j["state"])
+    assert 1.0 <= gap <= 3.0, f"gap {gap:.2f} decades"

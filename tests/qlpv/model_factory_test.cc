@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/model_factory.h"
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <set>
+#include <string>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -27,11 +34,34 @@ ModelFactoryOptions quick_options() {
 }
 
 TEST(QlpvFactory, BuildsEveryNamedModel) {
+  // The names are the ones docs/cli.md documents for `simulate --model`.
+  std::ifstream doc(std::filesystem::path(AEROLPV_TEST_SOURCE_DIR) / ".." / "docs" / "cli.md");
+  ASSERT_TRUE(doc.good());
+  std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("`--model` selects");
+  ASSERT_NE(at, std::string::npos) << "docs/cli.md no longer documents --model";
+  const std::string sentence = text.substr(at, text.find('.', text.find("(Function Substitution)", at)) - at);
+  std::set<std::string> documented;
+  const std::regex quoted("`([a-z][a-z-]*)`");
+  for (auto it = std::sregex_iterator(sentence.begin(), sentence.end(), quoted); it != std::sregex_iterator(); ++it) {
+    documented.insert((*it)[1]);
+  }
+  EXPECT_EQ(documented, std::set<std::string>(kModelNames.begin(), kModelNames.end()));
+  // Each builds, has its name, and evaluates a finite right-hand side off the
+  // trim; "nonlinear" is the nonlinear model itself there.
+  const auto ac = test::b747();
+  const TrimResult& t = test::paper_trim();
+  StateVectord x = t.state.to_vector();
+  x(StateIndex::kAlpha) += 0.3 * kDegToRad;
+  x(StateIndex::kSpeed) += 2.0;
+  const InputVectord u = t.controls.to_vector();
   for (std::string_view name : kModelNames) {
-    const auto m = make_model(name, test::b747(), {}, quick_options());
+    const auto m = make_model(name, ac, {}, quick_options());
     ASSERT_NE(m, nullptr);
     EXPECT_EQ(m->name(), name);
+    EXPECT_TRUE(test::rhs(*m, x, u).allFinite()) << name;
   }
+  EXPECT_EQ(test::rhs(*make_model("nonlinear", ac, {}, quick_options()), x, u), test::rhs(NonlinearModel(ac, {}), x, u));
 }
 
 TEST(QlpvFactory, EveryModelEqualsTheNonlinearModelAtTheTrim) {

@@ -1,18 +1,26 @@
 // SPDX-License-Identifier: Apache-2.0
 // Time responses of every quasi-LPV model against the nonlinear model at the
 // paper's trim point (Marcos & Balas 2001, Table 1 inputs). The measured
-// numbers are printed (and quoted in docs/qlpv.md); the bounds are about 1.5x
-// the measured values, so a regression in any model shows.
+// numbers are printed (and quoted in docs/qlpv.md). Two kinds of bound: the
+// regression bounds, about 1.5x the measured values, so a regression in any
+// model shows; and independent ones (issue 28): the paper's Table 3
+// (data/paper/marcos_balas_2001_table3.csv) within a decade, the
+// second-order error law of the first-order-exact models, and the
+// reproduction's yardstick J_still for "follows" -- with the paper's claims
+// that do not hold here asserted as KNOWN FAILUREs of their measured size.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "aerolpv/analysis/error_index.h"
 #include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/simulator.h"
+#include "marcos_balas_2001/paper_data.h"
 #include "qlpv/qlpv_test_support.h"
 
 namespace aerolpv {
@@ -51,6 +59,27 @@ void print(const std::string& title, const std::string& name, const Errors& e) {
               "theta %.3e deg  h %.3e m  trim failures %ld  wall %.3f s\n",
               title.c_str(), name.c_str(), e.final_time_s, e.max_abs(0) * kRadToDeg, e.max_abs(1) * kRadToDeg,
               e.max_abs(2), e.max_abs(3) * kRadToDeg, e.max_abs(4), e.summary.trim_failures, e.summary.wall_time_s);
+}
+
+/// Sum J (eqs. 34-35) of `r` against the nonlinear run `ref`.
+double error_sum(const SimulationResult& r, const SimulationResult& ref) {
+  return error_index(ref.time_s, ref.states, r.time_s, r.states).sum;
+}
+
+/// J_still: the error index of holding the trim state for the whole run
+/// (the size of the response in J's units; docs/reproduction.md).
+double j_still(const SimulationResult& ref) {
+  const std::vector<StateVectord> still(ref.states.size(), test::paper_trim().state.to_vector());
+  return error_index(ref.time_s, ref.states, ref.time_s, still).sum;
+}
+
+/// The paper's sum J (Table 3) for `model` (state, jacobian, function1) and deflection.
+double paper_sum(const std::string& model, const std::string& deflection) {
+  static const PaperData p =
+      load_paper_data(std::filesystem::path(AEROLPV_TEST_DATA_DIR) / "paper");
+  const PaperTable3Row* row = p.table3_row(model, deflection);
+  EXPECT_TRUE(row && row->sum) << model << " " << deflection;
+  return row && row->sum ? *row->sum : std::nan("");
 }
 
 const std::map<std::string, std::unique_ptr<DynamicModel>>& models() {
@@ -99,6 +128,29 @@ TEST(QlpvTracking, Deflection1EveryModelTracksTheNonlinearModel) {
     EXPECT_LT(e.max_abs(StateIndex::kSpeed), b.speed_m_s) << name;
     EXPECT_LT(e.max_abs(StateIndex::kPitch) * kRadToDeg, b.theta_deg) << name;
     EXPECT_LT(e.max_abs(StateIndex::kAltitude), b.altitude_m) << name;
+  }
+  // Independent: the paper's Table 3 for deflection 1 -- each model's sum J
+  // within one decade of the paper's (the reproduction's criterion; the
+  // paper's data set and integration differ, docs/reproduction.md).
+  for (const auto& [name, paper_name] : std::map<std::string, std::string>{
+           {"state", "state"}, {"jacobian", "jacobian"}, {"function", "function1"}}) {
+    const double j = error_sum(run(*models().at(name), spec), ref), jp = paper_sum(paper_name, "1");
+    std::printf("[tracking] deflection 1 %-9s J %.3e, paper %.3e: %+.2f decades\n", name.c_str(), j, jp,
+                std::log10(j / jp));
+    EXPECT_LE(std::abs(std::log10(j / jp)), 1.0) << name << ": J " << j << ", paper " << jp;
+  }
+  // Independent: the models exact to first order (qlpv-form, state,
+  // jacobian) have an error second order in the input, e = C a^2: from the
+  // run at half the amplitude, e(-0.5 deg) = 4 e(-0.25 deg), to within the
+  // third-order terms (a factor 3 to 5.5, as ErrorGrowsQuadratically... for V).
+  const SimulationResult ref_half = run(*models().at("nonlinear"), "elevator=step:2:-0.25");
+  for (const char* name : {"qlpv-form", "state", "jacobian"}) {
+    const Errors full = compare(run(*models().at(name), spec), ref);
+    const Errors half = compare(run(*models().at(name), "elevator=step:2:-0.25"), ref_half);
+    for (const int k : {StateIndex::kAlpha, StateIndex::kSpeed, StateIndex::kPitch, StateIndex::kAltitude}) {
+      EXPECT_LT(full.max_abs(k), 5.5 * half.max_abs(k)) << name << " state " << k;
+      EXPECT_GT(full.max_abs(k), 3.0 * half.max_abs(k)) << name << " state " << k;
+    }
   }
 }
 
@@ -165,12 +217,35 @@ TEST(QlpvTracking, StrongDoubletObservedBehaviourWithKContinue) {
   // expansion follows it closely, all stay finite and complete.
   const std::string spec = "stabilizer=pulses:2-10:+5,20-28:-5";
   const SimulationResult ref = run(*models().at("nonlinear"), spec);
+  // The paper's claim 3 (Section 6, Fig. 8): only Function Substitution
+  // follows the strong doublet; State and Jacobian do not. "Follows" with the
+  // reproduction's yardstick (docs/reproduction.md): J <= 0.1 J_still, J_still
+  // the error index of not moving at all. The second half holds; the first is
+  // a KNOWN FAILURE with this data set (docs/qlpv.md section 6): Function
+  // Substitution is no better than the others, at 0.14 J_still -- asserted as
+  // a miss of that size (0.1-0.2 J_still), so that a fix shows.
+  ASSERT_TRUE(ref.summary.completed());
+  const double still = j_still(ref);
+  EXPECT_GT(still, 10.0);  // a large response (75 in docs/reproduction.md)
+  std::map<std::string, double> share;
   for (const char* name : {"qlpv-form", "jacobian", "state", "jacobian-grid", "function"}) {
     const SimulationResult r = run(*models().at(name), spec);
     EXPECT_TRUE(r.summary.completed()) << name << ": " << r.summary.message;
     print("strong doublet 0-10 s", name, compare(r, ref, 10.0));
     print("strong doublet 0-60 s", name, compare(r, ref));
+    share[name] = error_sum(r, ref) / still;
+    EXPECT_TRUE(std::isfinite(share[name])) << name;
+    std::printf("[tracking] strong doublet %-14s J / J_still %.3f\n", name, share[name]);
   }
+  EXPECT_GT(share["state"], 0.1) << "the paper: State Transformation does not follow";
+  EXPECT_GT(share["jacobian"], 0.1) << "the paper: Jacobian does not follow";
+  EXPECT_GT(share["function"], 0.1) << "KNOWN FAILURE fixed? Function Substitution now follows the strong doublet "
+                                       "(the paper's claim 3): update docs/qlpv.md and docs/reproduction.md";
+  EXPECT_LT(share["function"], 0.2) << "the known miss grew";
+  EXPECT_GT(share["function"], 0.5 * share["state"]) << "KNOWN FAILURE: Function Substitution is not markedly "
+                                                        "better than State Transformation here";
+  std::printf("[KNOWN FAILURE] paper claim 3: Function Substitution J / J_still %.3f > 0.1 (does not follow)\n",
+              share["function"]);
 }
 
 }  // namespace

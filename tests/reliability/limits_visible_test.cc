@@ -3,9 +3,12 @@
 // step, a trim outside the limits and an infeasible decomposition LP are
 // counted and reported (summary fields, JSON, messages), never silent.
 // docs/reliability.md lists what the user sees for each class.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -36,6 +39,53 @@ TEST(ReliabilityLimits, ClampedLookupsAreCountedInTheSimulateJson) {
   ASSERT_TRUE(j["first_clamped_table"].is_string());
   EXPECT_FALSE(j["first_clamped_table"].get<std::string>().empty());
   EXPECT_EQ(j["trim_failures"].get<long>(), 0);
+  // The table named is the drag table CD(CL*, M), and rightly so: read from
+  // the data set itself (aircraft.json names its file, whose first column is
+  // the CL* axis), its CL* axis ends at 1.3, and the run's lift coefficient
+  // (the CSV's cl; CL* is larger still, without the negative elevator lift)
+  // goes beyond it, while the Mach number stays inside the table's columns.
+  EXPECT_EQ(j["first_clamped_table"].get<std::string>(), "cd_mach");
+  const fs::path data = fs::path(AEROLPV_TEST_DATA_DIR) / "b747";
+  const nlohmann::json ac = nlohmann::json::parse(slurp(data / "aircraft.json"));
+  std::string file;
+  for (const auto& [key, value] : ac.items()) {
+    if (value.is_object() && value.contains("cd_mach")) file = value["cd_mach"].get<std::string>();
+  }
+  ASSERT_FALSE(file.empty()) << "aircraft.json has no cd_mach table";
+  std::istringstream table(slurp(data / file));
+  double cl_axis_max = -1e300, mach_axis_max = -1e300;
+  bool header = false;
+  for (std::string line; std::getline(table, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {  // CL_star\mach,0.0000,...,0.9200
+      header = true;
+      mach_axis_max = std::stod(line.substr(line.rfind(',') + 1));
+      continue;
+    }
+    cl_axis_max = std::max(cl_axis_max, std::stod(line.substr(0, line.find(','))));
+  }
+  EXPECT_DOUBLE_EQ(cl_axis_max, 1.3);
+  std::istringstream run_csv(slurp(dir / "x.csv"));
+  std::string line;
+  std::getline(run_csv, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  const auto col = [&](const std::string& n) {
+    return static_cast<size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const size_t icl = col("cl"), imach = col("mach");
+  ASSERT_LT(icl, names.size());
+  ASSERT_LT(imach, names.size());
+  double cl_max = -1e300, mach_max = -1e300;
+  while (std::getline(run_csv, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream ls(line); std::getline(ls, line, ',');) f.push_back(line);
+    ASSERT_EQ(f.size(), names.size());
+    cl_max = std::max(cl_max, std::stod(f[icl]));
+    mach_max = std::max(mach_max, std::stod(f[imach]));
+  }
+  EXPECT_GT(cl_max, cl_axis_max) << "the run stays inside the CL* axis: why is cd_mach clamped?";
+  EXPECT_LT(mach_max, mach_axis_max);
 }
 
 TEST(ReliabilityLimits, NoClampedLookupsAtThePaperPoint) {

@@ -8,7 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -141,10 +143,38 @@ TEST(ReliabilityRegressions, ATableThatIsAFifoIsRejected) {
 // runs the rest as shell code. Here the name would create INJECTED.
 TEST(ReliabilityRegressions, TrimMapPlotPathIsNotPassedThroughAShell) {
   ScratchDir dir("inject");
-  (void)run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", "7000", "--out",
-                 "x';touch INJECTED;'.csv", "--plot", "p.png", "--no-progress"},
-                dir.path());
+  const std::string odd = "x';touch INJECTED;'.csv";
+  const CliResult r = run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", "7000", "--out",
+                               odd, "--plot", "p.png", "--no-progress"},
+                              dir.path());
+  ASSERT_TRUE(r.finished);
   EXPECT_FALSE(fs::exists(dir / "INJECTED")) << "the output file name was run as a shell command";
+  if (r.code != 0) {
+    // Only a build without the Python package (the sanitizer build, where no
+    // aerolpv.plot is installed either) may fail here, and then before the
+    // sweep (exit 2, nothing written).
+#ifdef AEROLPV_TEST_HAVE_PYTHON
+    FAIL() << "exit " << r.code << ": " << r.err;
+#endif
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("aerolpv.plot was not found"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / odd));
+    return;
+  }
+  // The run reached plotting: the PNG was drawn from the file with the odd
+  // name, which holds the header and the 2 x 2 grid points.
+  const std::string png = slurp(dir / "p.png");
+  ASSERT_GE(png.size(), 8u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  ASSERT_TRUE(fs::exists(dir / odd));
+  std::istringstream csv(slurp(dir / odd));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("alpha_deg,speed_m_s,altitude_m,", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{".stderr", ".stdout", "p.png", odd}));
 }
 
 // Bug 8 (determinism test): `trim-map --altitude 6000,9000` (the list form of
@@ -155,7 +185,34 @@ TEST(ReliabilityRegressions, TrimMapAcceptsAnAltitudeList) {
   const CliResult r = run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude",
                                "6000,9000", "--out", "x.csv", "--no-progress"},
                               dir.path());
-  EXPECT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The list gives the rows of the two single-altitude runs, in order: 2 x 2
+  // points at 6000 m, then at 9000 m, each line as `--altitude H` writes it.
+  auto data_lines = [](const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const std::vector<std::string> both = data_lines(slurp(dir / "x.csv"));
+  ASSERT_EQ(both.size(), 9u);  // header + 8 points
+  std::vector<std::string> expected;
+  for (const char* h : {"6000", "9000"}) {
+    const std::string out = std::string("h") + h + ".csv";
+    const CliResult one = run_cli({"trim-map", "--alpha", "2:3:1", "--speed", "200:210:10", "--altitude", h, "--out",
+                                   out, "--no-progress"},
+                                  dir.path());
+    ASSERT_EQ(one.code, 0) << one.err;
+    std::vector<std::string> lines = data_lines(slurp(dir / out));
+    ASSERT_EQ(lines.size(), 5u) << h;
+    if (expected.empty()) expected.push_back(lines[0]);
+    EXPECT_EQ(lines[0], expected[0]);
+    expected.insert(expected.end(), lines.begin() + 1, lines.end());
+  }
+  EXPECT_EQ(both, expected);
+  for (size_t k = 1; k < both.size(); ++k) {
+    EXPECT_NE(both[k].find(k <= 4 ? ",6000," : ",9000,"), std::string::npos) << both[k];
+  }
 }
 
 }  // namespace

@@ -77,6 +77,31 @@ TEST(TrimMap, DefaultGridAtThePapersAltitudes) {
                                pp.alpha_deg, pp.speed_m_s, exact.acceptable ? "ACCEPTABLE" : "unacceptable: ",
                                exact.acceptable ? "" : exact.violations.empty() ? exact.message
                                                                                  : exact.violations.front().describe());
+      // The paper's Table 2 points are its (reduced-model) trim points, so
+      // they must be acceptable; and the map's nearest node agrees with the
+      // exact trim there. Point 3 (5.5 deg, 195 m/s, 10,000 m) is a KNOWN
+      // FAILURE with this data: it needs 75.6 kN per engine, above the
+      // 67.8 kN maximum (docs/trim.md), asserted with that excess (+-0.3 kN).
+      // The complete model (not the paper's) trims 0.6-1.6 deg higher, so at
+      // the paper's alphas its paper-mode trims need the elevator far beyond
+      // its travel (docs/trim.md): unacceptable at all three.
+      ASSERT_TRUE(exact.converged) << exact.FullReport();
+      if (kind == AeroModelKind::kComplete) {
+        EXPECT_FALSE(exact.acceptable) << pp.altitude_m;
+        bool elevator = false;
+        for (const TrimLimitViolation& v : exact.violations) elevator |= v.limit.rfind("elevator", 0) == 0;
+        EXPECT_TRUE(elevator) << exact.FullReport();
+      } else if (pp.altitude_m == 10000.0) {
+        EXPECT_FALSE(exact.acceptable) << "KNOWN FAILURE fixed? Table 2 point 3 is acceptable now";
+        ASSERT_EQ(exact.violations.size(), 1u) << exact.FullReport();
+        EXPECT_EQ(exact.violations[0].limit, "thrust_max");
+        EXPECT_NEAR(exact.controls.thrust_n - exact.thrust_max_n, 75.6e3 - 67.8e3, 300.0);
+        std::cout << "[KNOWN FAILURE] Table 2 point 3 is not an acceptable trim: " << exact.violations[0].describe()
+                  << "\n";
+      } else {
+        EXPECT_TRUE(exact.acceptable) << exact.FullReport();
+        EXPECT_TRUE(near.acceptable);
+      }
     }
   }
 }

@@ -2,11 +2,21 @@
 // Validation against NASA CR-2144 Table IX-3 (FC3-FC10, clean): the
 // conventional trim (level flight, elevator 0, stabilizer free) at each
 // published flight condition and weight, with the reduced and the complete
-// aerodynamic models. The numbers are documented in docs/validation.md; this
-// test recomputes them and checks them against the document (0.01 deg), so
-// the document cannot rot. Run it with --gtest_filter=TrimValidation* to
-// print the table rows in the document's format.
+// aerodynamic models.
+//
+// Two kinds of test (issue 28):
+// * TrimValidation.*: the model against the literature -- CR-2144's published
+//   alphas and the fact that the airplane flew each condition (its trim is
+//   inside the thrust limit), the paper's trim alpha -- with the target bound
+//   at every FC and each miss asserted as a KNOWN FAILURE of its documented
+//   size (so that a fix, or a worse miss, shows), never a widened bound;
+// * TrimValidationDocFreshness.*: the tables of docs/validation.md, which
+//   these tests print, recomputed and compared with the document (0.01 deg),
+//   so the document cannot rot. They check the document, not the model. Run
+//   them with --gtest_filter=TrimValidationDocFreshness* to print the rows in
+//   the document's format.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -122,7 +132,7 @@ std::string violation_text(const TrimResult& r) {
   return s;
 }
 
-TEST(TrimValidation, Cr2144TableIX3MatchesTheDocumentedTable) {
+TEST(TrimValidationDocFreshness, Cr2144TableIX3TableIsUpToDate) {
   const std::vector<FlightCondition> fcs = clean_conditions();
   ASSERT_EQ(fcs.size(), 8u);
   const auto rows = documented_rows();
@@ -199,7 +209,7 @@ TEST(TrimValidation, ModelAgainstCr2144WithinTheStatedBounds) {
   EXPECT_NEAR(std::sqrt(sq_cpl / n), 0.52, 0.01);
 }
 
-TEST(TrimValidation, Cr2144WithCorrectionsMatchesTheDocumentedTable) {
+TEST(TrimValidationDocFreshness, Cr2144CorrectedTableIsUpToDate) {
   const std::vector<FlightCondition> fcs = clean_conditions();
   const auto rows = documented_rows("cr2144-trim-corrected-table");
   enum Col { kFc, kPublished, kReduced, kReducedDiff, kComplete, kCompleteDiff, kThrustReduced, kThrustComplete, kThrustMax };
@@ -231,7 +241,7 @@ TEST(TrimValidation, Cr2144WithCorrectionsMatchesTheDocumentedTable) {
   }
 }
 
-TEST(TrimValidation, WeightAtWhichThePaperPointIsStabilizerTrimmed) {
+TEST(TrimValidationDocFreshness, PaperPointWeightTableIsUpToDate) {
   // Conventional trim (elevator 0, stabilizer free) at the paper's 203 m/s and
   // 7000 m for a sweep of weights: the weight at which alpha = 2.29 deg is the
   // one FTLAB747 would have needed (docs/model.md, "Default weight").
@@ -254,6 +264,104 @@ TEST(TrimValidation, WeightAtWhichThePaperPointIsStabilizerTrimmed) {
     EXPECT_NEAR(std::stod(it->second[1]), a, 0.01) << w_lb;
     EXPECT_NEAR(std::stod(it->second[2]), r.controls.stabilizer_rad * kRadToDeg, 0.01) << w_lb;
     EXPECT_NEAR(std::stod(it->second[3]), r.controls.thrust_n / 1000.0, 0.01) << w_lb;
+  }
+}
+
+// The literature bound at every FC: CR-2144 Table IX-3's trimmed alpha
+// within the 0.5 deg target (docs/validation.md), for the reduced and the
+// complete model as published. Where the model misses it, the miss is a
+// KNOWN FAILURE, asserted to exist (|diff| > 0.5 deg) and to have its
+// documented size (docs/validation.md, first table, +-0.02 deg), so that a
+// fix or a worse miss is noticed. Causes: docs/validation.md, "Why the
+// target is not met".
+TEST(TrimValidation, EveryFcAgainstTheCr2144AlphaWithKnownFailures) {
+  constexpr double kTargetDeg = 0.5;  // issue 14's target, docs/validation.md
+  // Documented misses (model alpha - published alpha, deg).
+  const std::map<int, double> reduced_misses = {{3, -1.041}, {4, -0.820}, {5, -1.729}, {6, -1.061},
+                                                {8, -1.144}, {9, -1.127}};
+  const std::map<int, double> complete_misses = {{3, -0.554}, {4, -0.539}, {5, -0.931}, {6, -0.548}};
+  const std::vector<FlightCondition> fcs = clean_conditions();
+  ASSERT_EQ(fcs.size(), 8u);
+  int met = 0, known = 0;
+  for (const FlightCondition& c : fcs) {
+    const Computed r = compute(c);
+    ASSERT_TRUE(r.reduced.converged && r.complete.converged) << "FC" << c.fc;
+    const double d[2] = {r.reduced.state.alpha_rad * kRadToDeg - c.alpha_deg,
+                         r.complete.state.alpha_rad * kRadToDeg - c.alpha_deg};
+    const std::map<int, double>* misses[2] = {&reduced_misses, &complete_misses};
+    const char* names[2] = {"reduced", "complete"};
+    for (int m = 0; m < 2; ++m) {
+      const auto it = misses[m]->find(c.fc);
+      if (it == misses[m]->end()) {
+        EXPECT_LE(std::abs(d[m]), kTargetDeg) << "FC" << c.fc << " " << names[m];
+        ++met;
+      } else {
+        EXPECT_GT(std::abs(d[m]), kTargetDeg) << "KNOWN FAILURE fixed? FC" << c.fc << " " << names[m]
+                                              << ": update docs/validation.md and this list";
+        EXPECT_NEAR(d[m], it->second, 0.02) << "FC" << c.fc << " " << names[m] << " (documented miss)";
+        std::printf("[KNOWN FAILURE] FC%d %s model: alpha %+.3f deg from CR-2144 (target +-%.1f)\n", c.fc,
+                    names[m], d[m], kTargetDeg);
+        ++known;
+      }
+    }
+  }
+  EXPECT_EQ(met, 6);  // reduced FC7, FC10; complete FC7-FC10
+  EXPECT_EQ(known, 10);
+}
+
+// CR-2144's airplane flew every condition, so its trim needs no more thrust
+// than the engines give. The reduced model as published needs more at
+// 40,000 ft (FC8-FC10, the drag table's known weakness, docs/validation.md
+// item 3): KNOWN FAILURES, asserted with their documented excess (+-0.5 kN);
+// with the CR-2144 cruise-drag correction FC9 is inside the limit, FC8 and
+// FC10 still miss.
+TEST(TrimValidation, EveryFcIsInsideTheThrustLimitWithKnownFailures) {
+  const std::map<int, double> excess_kn = {{8, 28.925}, {9, 14.650}, {10, 13.401}};
+  const std::map<int, double> corrected_excess_kn = {{8, 62.2 - 50.6}, {10, 59.4 - 58.4}};
+  for (const bool corrected : {false, true}) {
+    const std::map<int, double>& known = corrected ? corrected_excess_kn : excess_kn;
+    for (const FlightCondition& c : clean_conditions()) {
+      const Computed r = compute(c, corrected);
+      ASSERT_TRUE(r.reduced.converged) << "FC" << c.fc;
+      const double over_kn = (r.reduced.controls.thrust_n - r.reduced.thrust_max_n) / 1000.0;
+      const std::string what = fmt::format("FC{} reduced{}", c.fc, corrected ? ", corrected" : "");
+      const auto it = known.find(c.fc);
+      if (it == known.end()) {
+        EXPECT_LE(over_kn, 0.0) << what;
+        EXPECT_TRUE(r.reduced.acceptable) << what << ": " << violation_text(r.reduced);
+      } else {
+        EXPECT_GT(over_kn, 0.0) << "KNOWN FAILURE fixed? " << what;
+        EXPECT_NEAR(over_kn, it->second, 0.5) << what << " (documented excess)";
+        EXPECT_FALSE(r.reduced.acceptable) << what;
+        std::printf("[KNOWN FAILURE] %s: thrust %.1f kN per engine above the maximum\n", what.c_str(), over_kn);
+      }
+    }
+  }
+}
+
+// The paper's trim point (Marcos & Balas 2001, Table 1: alpha 2.29 deg at
+// 203 m/s, 7000 m): at the built-in default weight the conventional trim
+// (elevator 0) gives that alpha to 0.02 deg (the paper quotes 2.29; ours is
+// the table's 2.280), and alpha grows linearly with the weight (CL = W / (q S)
+// with a linear lift curve there): every weight of the sweep within 0.01 deg
+// of the straight line through the end points.
+TEST(TrimValidation, PaperTrimAlphaAtTheDefaultWeight) {
+  const Aircraft ac = *test::b747();
+  const TrimResult r = trim_conventional(ac, AeroOptions{}, 203.0, 7000.0, 0.0, FixedEffector::kElevator, 0.0);
+  ASSERT_TRUE(r.converged);
+  EXPECT_TRUE(r.acceptable) << violation_text(r);
+  EXPECT_NEAR(r.state.alpha_rad * kRadToDeg, 2.29, 0.02);
+  auto alpha_at = [&](double w_lb) {
+    Aircraft a = ac;
+    a.params.mass_kg = w_lb * kLbToKg;
+    const TrimResult t = trim_conventional(a, AeroOptions{}, 203.0, 7000.0, 0.0, FixedEffector::kElevator, 0.0);
+    EXPECT_TRUE(t.converged) << w_lb;
+    return t.state.alpha_rad * kRadToDeg;
+  };
+  const double w0 = 636636.0, w1 = 700000.0, a0 = alpha_at(w0), a1 = alpha_at(w1);
+  EXPECT_GT(a1, a0);
+  for (const double w : {650000.0, 660000.0, 670000.0, 675000.0, 680000.0}) {
+    EXPECT_NEAR(alpha_at(w), a0 + (a1 - a0) * (w - w0) / (w1 - w0), 0.01) << w;
   }
 }
 

@@ -73,7 +73,7 @@ def main():
         py_skipped += counts.get("skipped", 0)
         py_total += sum(v for k, v in counts.items() if not k.startswith("warning") and k != "deselected")
     print(f"test_summary: skipped: C++ (ctest) {len(skipped)} of {len(cases)} entries "
-          f"({len(disabled)} more disabled), Python (pytest) {py_skipped} of {py_total} tests")
+          f"(and {len(disabled)} disabled), Python (pytest) {py_skipped} of {py_total} tests")
     return 0
 
 

@@ -119,11 +119,20 @@ TEST(QlpvTracking, Deflection1EveryModelTracksTheNonlinearModel) {
       {"state", {0.003, 0.15, 0.05, 3.5}},        {"jacobian-grid", {0.25, 4.5, 1.1, 90.0}},
       {"function", {0.05, 0.4, 0.5, 40.0}},
   };
+  // Independent of the code's errors: every model *tracks* by the
+  // reproduction's yardstick (docs/reproduction.md, claim 1): J <= 0.1
+  // J_still, J_still the error index of not moving at all (the size of the
+  // response). The only bound of the jacobian-grid model that does not come
+  // from its own errors (the paper has no such model).
+  const double still = j_still(ref);
   for (const auto& [name, b] : bounds) {
     const SimulationResult r = run(*models().at(name), spec);
     ASSERT_TRUE(r.summary.completed()) << name << ": " << r.summary.message;
     const Errors e = compare(r, ref);
     print("deflection 1 (elevator -0.5 deg)", name, e);
+    const double share = error_sum(r, ref) / still;
+    std::printf("[tracking] deflection 1 %-14s J / J_still %.4f\n", name.c_str(), share);
+    EXPECT_LE(share, 0.1) << name << " does not track (J_still " << still << ")";
     EXPECT_LT(e.max_abs(StateIndex::kAlpha) * kRadToDeg, b.alpha_deg) << name;
     EXPECT_LT(e.max_abs(StateIndex::kSpeed), b.speed_m_s) << name;
     EXPECT_LT(e.max_abs(StateIndex::kPitch) * kRadToDeg, b.theta_deg) << name;

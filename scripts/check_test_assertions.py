@@ -105,18 +105,43 @@ def brace_body(code, open_at):
     return code[open_at + 1:]
 
 
-def cpp_helpers(files):
-    """Names of functions/lambdas in the test sources whose bodies assert
-    (directly or through other such helpers)."""
+def cpp_definitions(text):
+    """name -> bodies of the functions and lambdas defined in one file."""
     bodies = {}
-    for text in files.values():
-        code = strip_cpp(text)
-        for rx in (CPP_FUNC, CPP_LAMBDA):
-            for m in rx.finditer(code):
-                name = m.group(1)
-                if name in KEYWORDS:
-                    continue
+    code = strip_cpp(text)
+    for rx in (CPP_FUNC, CPP_LAMBDA):
+        for m in rx.finditer(code):
+            name = m.group(1)
+            if name not in KEYWORDS:
                 bodies.setdefault(name, []).append(brace_body(code, m.end() - 1))
+    return bodies
+
+
+def included_headers(path, text, tests_dir, files):
+    """The test headers `path` includes, directly or through other test
+    headers (#include "..." resolved against the file's folder and tests/)."""
+    seen, todo = [], [(path, text)]
+    while todo:
+        p, t = todo.pop()
+        for inc in re.findall(r'^\s*#\s*include\s+"([^"]+)"', t, re.M):
+            for cand in (p.parent / inc, tests_dir / inc):
+                cand = cand.resolve()
+                if cand in files and cand not in seen and cand != path:
+                    seen.append(cand)
+                    todo.append((cand, files[cand]))
+                    break
+    return seen
+
+
+def cpp_helpers(path, files, tests_dir, definitions):
+    """Names of the functions/lambdas visible in `path` (defined there or in
+    the test headers it includes) whose bodies assert, directly or through
+    other such helpers. Resolved per file, so that a `run` that asserts in
+    one file does not vouch for a `run` that does not in another."""
+    bodies = {}
+    for f in [path] + included_headers(path, files[path], tests_dir, files):
+        for name, bs in definitions[f].items():
+            bodies.setdefault(name, []).extend(bs)
     asserting = {n for n, bs in bodies.items() if any(CPP_ASSERT.search(b) for b in bs)}
     changed = True
     while changed:
@@ -145,13 +170,15 @@ def comment_block_above(lines, line):
 
 
 def check_cpp(root, problems):
-    files = {p: p.read_text(errors="replace") for p in sorted((root / "tests").rglob("*"))
+    files = {p.resolve(): p.read_text(errors="replace") for p in sorted((root / "tests").rglob("*"))
              if p.suffix in (".cc", ".h") and "fuzz" not in p.relative_to(root).parts}
-    helpers = cpp_helpers(files)
+    tests_dir = (root / "tests").resolve()
+    definitions = {p: cpp_definitions(t) for p, t in files.items()}
     count = 0
     for path, text in files.items():
         code = strip_cpp(text)
-        rel = path.relative_to(root)
+        rel = path.relative_to(root.resolve())
+        helpers = cpp_helpers(path, files, tests_dir, definitions)
         for m in CPP_TEST.finditer(code):
             brace = code.find("{", m.end())
             if brace < 0:
@@ -166,7 +193,7 @@ def check_cpp(root, problems):
             problems.append(f"{rel}:{line}: {m.group(2)}.{m.group(3)} has no assertion "
                             "(EXPECT_/ASSERT_/FAIL, an asserting helper, or a 'no assertion: <why>' comment)")
     for path, text in files.items():
-        rel = path.relative_to(root)
+        rel = path.relative_to(root.resolve())
         if rel.as_posix() in ("tests/test_utilities/temp_dir.h", "tests/reliability/cli_process.h"):
             continue
         code = strip_cpp(text)
@@ -211,19 +238,20 @@ def check_python(root, problems):
         if not d.is_dir():
             continue
         trees = {p: ast.parse(p.read_text(), str(p)) for p in sorted(d.glob("*.py"))}
-        defs = {}
-        for tree in trees.values():
-            for f in py_function_defs(tree):
-                defs.setdefault(f.name, []).append(f)
-        helpers = set()
-        changed = True
-        while changed:
-            changed = False
-            for name, fs in defs.items():
-                if name not in helpers and any(py_asserts(f, helpers) for f in fs):
-                    helpers.add(name)
-                    changed = True
         for path, tree in trees.items():
+            # Helpers visible in this module: its own functions and conftest's.
+            defs = {}
+            for t in [tree] + [trees[c] for c in trees if c.name == "conftest.py" and c != path]:
+                for f in py_function_defs(t):
+                    defs.setdefault(f.name, []).append(f)
+            helpers = set()
+            changed = True
+            while changed:
+                changed = False
+                for name, fs in defs.items():
+                    if name not in helpers and any(py_asserts(f, helpers) for f in fs):
+                        helpers.add(name)
+                        changed = True
             lines = path.read_text().splitlines()
             for f in py_function_defs(tree):
                 if not f.name.startswith("test_"):
@@ -250,6 +278,7 @@ def check_python(root, problems):
 SELF_TEST_CPP = r"""
 void helper_that_asserts(int x) { EXPECT_EQ(x, 1); }
 void helper_calling_helper() { helper_that_asserts(1); }
+void run() { EXPECT_TRUE(true); }
 TEST(Good, Direct) { EXPECT_TRUE(true); }
 TEST(Good, ThroughHelpers) { helper_calling_helper(); }
 // no assertion: a printout, run by hand
@@ -263,6 +292,16 @@ TEST(Bad, FixedTemp) {
   const auto p = std::filesystem::temp_directory_path() / "fixed";
   EXPECT_TRUE(true);
 }
+"""
+SELF_TEST_CPP_OTHER = r"""
+#include "x/helper.h"
+void run() {}  // does not assert: a test here calling run() has no assertion
+TEST(Other, CallsItsOwnRun) { run(); }
+TEST(Other, CallsAHeaderHelper) { header_helper(); }
+"""
+SELF_TEST_CPP_HEADER = r"""
+#pragma once
+inline void header_helper() { ASSERT_EQ(1, 1); }
 """
 SELF_TEST_PY = '''
 import pytest
@@ -305,21 +344,23 @@ def self_test():
         (root / "tests" / "x").mkdir(parents=True)
         (root / "tests" / "python").mkdir(parents=True)
         (root / "tests" / "x" / "a_test.cc").write_text(SELF_TEST_CPP)
+        (root / "tests" / "x" / "b_test.cc").write_text(SELF_TEST_CPP_OTHER)
+        (root / "tests" / "x" / "helper.h").write_text(SELF_TEST_CPP_HEADER)
         (root / "tests" / "python" / "test_a.py").write_text(SELF_TEST_PY)
         problems = []
         n_cpp, n_py = check_cpp(root, problems), check_python(root, problems)
         found = sorted(p.split(": ", 1)[1] for p in problems)
-        expected = ["Bad.NoAssertion has no", "Fixture.BadToo has no", "a fixed /tmp path", "temp_directory_path()",
-                    "test_bad has no"]
-        ok = (n_cpp, n_py) == (6, 5) and len(found) == len(expected) and all(
+        expected = ["Bad.NoAssertion has no", "Fixture.BadToo has no", "Other.CallsItsOwnRun has no",
+                    "a fixed /tmp path", "temp_directory_path()", "test_bad has no"]
+        ok = (n_cpp, n_py) == (8, 5) and len(found) == len(expected) and all(
             f.startswith(e) for f, e in zip(found, expected))
         if not ok:
             print(f"check_test_assertions: SELF-TEST FAILED: read {n_cpp} C++ and {n_py} Python tests "
-                  f"(expected 6 and 5); reported (expected: {expected}):")
+                  f"(expected 8 and 5); reported (expected: {expected}):")
             for p in found:
                 print(f"  {p}")
             return False
-    print("check_test_assertions: self-test passed (6 C++ and 5 Python cases, the 5 bad ones reported)")
+    print("check_test_assertions: self-test passed (8 C++ and 5 Python cases, the 6 bad ones reported)")
     return True
 
 

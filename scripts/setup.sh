@@ -5,28 +5,58 @@
 # from anywhere but Debian's archive.
 set -euo pipefail
 
+# One package per line, each with what uses it. tests/packaging/test_setup_packages.py
+# compares this list with the CMake find_package/pkg_check_modules/find_library
+# calls, the Python imports and the programs the build and tests run: an
+# unused entry, or a dependency missing here, fails it.
 PACKAGES=(
   # toolchain
-  build-essential g++ cmake ninja-build pkg-config git
+  g++                 # the C++20 compiler (GCC 12; brings gcc and libc6-dev)
+  cmake               # the build (CMakeLists.txt), ctest, and cpack for the .deb
+  ninja-build         # the generator of every build (scripts/build.sh, -G Ninja)
+  pkg-config          # find_package(PkgConfig): pkg_check_modules for CLP and matio
+  git                 # the SPDX check lists the tracked files (tests/packaging/test_spdx.py)
   # numerics
-  libeigen3-dev libboost-dev coinor-libclp-dev libceres-dev libomp-dev
+  libeigen3-dev       # find_package(Eigen3): matrices, decompositions, AutoDiff
+  libboost-dev        # find_package(Boost): Boost.Odeint, the second integrator in tests/sim
+  coinor-libclp-dev   # pkg_check_modules(CLP): the LPs of Function Substitution
+  libomp-dev          # find_package(OpenMP) under clang (the sanitizer build, scripts/test_sanitizers.sh); GCC uses its libgomp
   # CLI, formatting, I/O
-  libcli11-dev libfmt-dev nlohmann-json3-dev libmatio-dev
-  # SDP solver (LPV analysis and synthesis) and the second solvers tests check it against
-  libdsdp-dev coinor-csdp python3-cvxopt
+  libcli11-dev        # find_package(CLI11): the command line
+  libfmt-dev          # find_package(fmt): formatting
+  nlohmann-json3-dev  # find_package(nlohmann_json): aircraft files, JSON output
+  libmatio-dev        # pkg_check_modules(MATIO): the MATLAB .mat export
+  # SDP solver (LPV analysis and synthesis) and the second solvers the tests check it against
+  libdsdp-dev         # find_library(dsdp): the SDP solver behind sdp/
+  coinor-csdp         # the csdp program: second SDP solver in tests/sdp
+  python3-cvxopt      # import cvxopt: third SDP solver in tests/sdp (cvxopt_solve_sdpa.py)
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  libgtest-dev        # find_package(GTest): the C++ tests
+  libgmock-dev        # GTest::gmock: matchers in the C++ tests
+  libbenchmark-dev    # find_package(benchmark): bench/
+  librapidcheck-dev   # find_package(rapidcheck): property tests in tests/property
   # Python package, cross-checks and plots
-  python3 python3-dev pybind11-dev python3-numpy python3-scipy
-  python3-matplotlib python3-pytest
+  python3             # /usr/bin/python3: the Python package, pytest, build-time generators (tools/)
+  python3-dev         # find_package(Python3 ... Development): the module aerolpv._core
+  pybind11-dev        # find_package(pybind11): the module aerolpv._core
+  python3-numpy       # import numpy: the Python package and its tests
+  python3-scipy       # import scipy: cross-checks in the Python tests, .mat checks
+  python3-matplotlib  # import matplotlib: aerolpv.plot (the CLI's figures)
+  python3-pytest      # import pytest: the Python and packaging tests
   # sanitizers and fuzzing (hardening build)
-  clang libclang-rt-14-dev
-  # headless browser for the reproduction report check (scripts/check_report_html.py)
-  chromium
-  # the MATLAB-side client of the .mat export, tested in Octave (tests/python/test_octave.py)
-  octave octave-control
-  # the Debian package: cpack's DEB generator runs file and dpkg-shlibdeps (tests/packaging/test_deb.py)
-  dpkg-dev file
+  clang               # the clang++ of scripts/test_sanitizers.sh and the libFuzzer targets
+  libclang-rt-14-dev  # clang's ASan/UBSan/libFuzzer runtimes (-fsanitize=...)
+  # headless browser for the reproduction report check
+  chromium            # the chromium program of scripts/check_report_html.py
+  # the MATLAB-side client of the .mat export
+  octave              # the octave program of tests/python/test_octave.py
+  octave-control      # `pkg load control` (ss, pole) in tests/python/test_octave.py
+  # the Debian package (cmake/AerolpvPackaging.cmake, tests/packaging/test_deb.py)
+  dpkg-dev            # dpkg-shlibdeps, run by cpack for Depends; dpkg-architecture
+  file                # the file program, run by cpack to find the ELF files to strip and scan
+  lintian             # the lintian program: the .deb must pass with no error or warning
+  help2man            # the help2man program: man pages from the CLI's --help (cmake/AerolpvCliDocs.cmake)
+  bash-completion     # /usr/share/bash-completion/bash_completion: the test loads the .deb's completion with it
 )
 
 missing=()

@@ -55,14 +55,18 @@ set_tests_properties(reproduce_report_html PROPERTIES TIMEOUT 900 SKIP_RETURN_CO
 
 # Packaging (tests/packaging, pytest): one version everywhere; the CMake
 # package used by a downstream project (examples/cmake_downstream) from a
-# temporary install; the .deb built by cpack from this build tree, inspected
-# and unpacked into a temporary root. They need the Python package.
+# temporary install; the .deb built by cpack from this build tree, inspected,
+# checked by lintian, installed into a scratch dpkg root and unpacked into a
+# temporary root (these need the Python package); the SPDX line of every
+# source file; scripts/setup.sh against the dependencies the tree declares.
+set(AEROLPV_PACKAGING_TESTS spdx setup_packages)
 if(AEROLPV_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
-  foreach(name version downstream deb)
-    add_test(NAME packaging_${name}
-      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_${name}.py)
-    set_tests_properties(packaging_${name} PROPERTIES
-      TIMEOUT 900
-      ENVIRONMENT "AEROLPV_SOURCE_DIR=${PROJECT_SOURCE_DIR};AEROLPV_BUILD_DIR=${PROJECT_BINARY_DIR};AEROLPV_CLI=$<TARGET_FILE:aerolpv_cli>;PYTHONPATH=${PROJECT_BINARY_DIR}/python;AEROLPV_DATA_DIR=${PROJECT_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${PROJECT_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")
-  endforeach()
+  list(APPEND AEROLPV_PACKAGING_TESTS version downstream deb)
 endif()
+foreach(name IN LISTS AEROLPV_PACKAGING_TESTS)
+  add_test(NAME packaging_${name}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_${name}.py)
+  set_tests_properties(packaging_${name} PROPERTIES
+    TIMEOUT 900
+    ENVIRONMENT "AEROLPV_SOURCE_DIR=${PROJECT_SOURCE_DIR};AEROLPV_BUILD_DIR=${PROJECT_BINARY_DIR};AEROLPV_CLI=$<TARGET_FILE:aerolpv_cli>;PYTHONPATH=${PROJECT_BINARY_DIR}/python;AEROLPV_DATA_DIR=${PROJECT_SOURCE_DIR}/data;MPLBACKEND=Agg;MPLCONFIGDIR=${PROJECT_BINARY_DIR}/python/mplconfig;PYTHONDONTWRITEBYTECODE=1")
+endforeach()

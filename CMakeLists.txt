@@ -24,6 +24,24 @@ option(AEROLPV_PCH "Precompile the heavy third-party headers of each target (fas
 option(AEROLPV_UNITY_BUILD "Compile the sources of each target in batches (unity build; faster full builds)" ON)
 set(AEROLPV_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch (AEROLPV_UNITY_BUILD)")
 
+# Debian's multiarch layout (lib/x86_64-linux-gnu) for every install prefix:
+# GNUInstallDirs chooses it only for CMAKE_INSTALL_PREFIX=/usr, but the .deb
+# (cmake/AerolpvPackaging.cmake) is packed from this build tree with its own
+# prefix, so the default prefix /usr/local must give the same relative
+# layout. /usr/local/lib/<triplet> is on Debian's linker and CMake search
+# paths. A build tree configured before this took CMAKE_INSTALL_LIBDIR=lib
+# from GNUInstallDirs (type PATH, no marker) and is moved over once; an
+# explicit -DCMAKE_INSTALL_LIBDIR=... is kept.
+if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS /etc/debian_version)
+  get_property(_aerolpv_libdir_type CACHE CMAKE_INSTALL_LIBDIR PROPERTY TYPE)
+  if(NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR}
+     OR (NOT AEROLPV_MULTIARCH_LIBDIR AND _aerolpv_libdir_type STREQUAL "PATH" AND CMAKE_INSTALL_LIBDIR STREQUAL "lib"))
+    set(CMAKE_INSTALL_LIBDIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}" CACHE PATH
+        "Object code libraries (Debian multiarch: lib/<triplet>)" FORCE)
+  endif()
+  set(AEROLPV_MULTIARCH_LIBDIR ON CACHE INTERNAL "CMAKE_INSTALL_LIBDIR defaults to lib/<triplet>")
+  unset(_aerolpv_libdir_type)
+endif()
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -122,6 +140,8 @@ aerolpv_precompile(aerolpv_cli <iostream> <filesystem> <CLI/CLI.hpp>)
 
 # Install rules and the CMake package (find_package(aerolpv)).
 include(cmake/AerolpvInstall.cmake)
+# Man pages and bash completion, generated from the CLI's own --help.
+include(cmake/AerolpvCliDocs.cmake)
 
 # ---------------------------------------------------------------- tests
 if(AEROLPV_BUILD_TESTS)

@@ -7,10 +7,23 @@
 #
 # (docs/installing.md). Layout under the prefix:
 #   bin/aerolpv                              the CLI
-#   lib/libaerolpv.a                         the library (static, see below)
+#   lib/<triplet>/libaerolpv.a               the library (static, see below; <triplet> is
+#                                            Debian's multiarch directory, e.g. x86_64-linux-gnu)
 #   include/aerolpv/...                      headers, with the generated version.h
-#   lib/cmake/aerolpv/                       aerolpvConfig.cmake, ...Version.cmake, ...Targets.cmake
-#   share/aerolpv/data/                      the built-in aircraft data
+#   lib/<triplet>/cmake/aerolpv/             aerolpvConfig.cmake, ...Version.cmake, ...Targets.cmake
+#   share/aerolpv/data/                      the built-in aircraft data (not data/jsbsim, below)
+#   share/doc/aerolpv/LICENSE, NOTICE        the licence (component licence; the .deb has
+#                                            its copyright file instead, AerolpvPackaging.cmake)
+#   share/man/man1/aerolpv*.1.gz             man pages      } generated from the CLI's --help
+#   share/bash-completion/completions/aerolpv               } (AerolpvCliDocs.cmake)
+#
+# Permissions are Debian's: directories 0755, files 0644, programs 0755.
+#
+# data/jsbsim/ (third-party JSBSim aircraft files under their own LGPL/GPL
+# headers, read by the aircraft importer) is never installed: the installed
+# tree and the .deb stay Apache-2.0 plus the NASA-derived data, and an
+# installed aerolpv is pointed at the user's own JSBSim or FlightGear
+# checkout (docs/licences.md).
 #
 # The figures the CLI draws (trim-map --plot, reproduce, control-study) come
 # from the Python package, `python3 -m aerolpv.plot` (python/CMakeLists.txt:
@@ -24,13 +37,18 @@
 
 include(CMakePackageConfigHelpers)
 
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
+    OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
 set(AEROLPV_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aerolpv)
 set(AEROLPV_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/aerolpv/data)
 
 install(TARGETS aerolpv EXPORT aerolpvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aerolpv_cli)
 install(DIRECTORY include/ ${PROJECT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY data/ DESTINATION ${AEROLPV_DATA_INSTALL_DIR})
+install(DIRECTORY data/ DESTINATION ${AEROLPV_DATA_INSTALL_DIR}
+  PATTERN jsbsim EXCLUDE)
+install(FILES LICENSE NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT licence)
 
 install(EXPORT aerolpvTargets NAMESPACE aerolpv:: DESTINATION ${AEROLPV_CMAKE_INSTALL_DIR})
 configure_package_config_file(cmake/aerolpvConfig.cmake.in

@@ -56,8 +56,11 @@ execute_process(
 set(AEROLPV_PYTHON_INSTALL_DIR "${AEROLPV_DEFAULT_PYTHON_DIR}" CACHE PATH
     "Directory the aerolpv Python package is installed into (component python)")
 function(aerolpv_install_python_package destination component)
+  # 0644 like every shared object (Debian policy 10.9); CMake's default for a
+  # MODULE library is 0755.
   install(TARGETS aerolpv_python
-    LIBRARY DESTINATION ${destination}/aerolpv COMPONENT ${component} EXCLUDE_FROM_ALL)
+    LIBRARY DESTINATION ${destination}/aerolpv COMPONENT ${component} EXCLUDE_FROM_ALL
+    PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)
   foreach(rel ${AEROLPV_PY_FILES})  # aerolpv/x.py, aerolpv/plot/y.py, ...
     get_filename_component(subdir ${rel} DIRECTORY)
     install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/${rel}
@@ -76,5 +79,7 @@ set(AEROLPV_DEB_PYTHON_DEPENDS
 
 # A copy of the built-in data inside the package: found when neither
 # $AEROLPV_DATA_DIR nor the source tree nor an installed data directory is.
+# Not data/jsbsim (third-party files under their own licences, docs/licences.md).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/
-  DESTINATION ${AEROLPV_PYTHON_INSTALL_DIR}/aerolpv/data COMPONENT python EXCLUDE_FROM_ALL)
+  DESTINATION ${AEROLPV_PYTHON_INSTALL_DIR}/aerolpv/data COMPONENT python EXCLUDE_FROM_ALL
+  PATTERN jsbsim EXCLUDE)

@@ -3,6 +3,8 @@
 configure and build examples/cmake_downstream against it, and run it; it must
 find the installed data and give the same modes as `aerolpv linearize`."""
 import json
+import os
+import shutil
 import subprocess
 
 import pytest
@@ -10,6 +12,8 @@ import pytest
 from packaging_env import BUILD_DIR, CLI, PAPER_POINT_ARGS, SOURCE_DIR, eigenvalues, project_version, run
 
 VERSION = project_version()
+MULTIARCH = subprocess.run(["dpkg-architecture", "-qDEB_HOST_MULTIARCH"], capture_output=True, text=True,
+                           check=True).stdout.strip()
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +39,18 @@ def trim_modes(prefix, tmp_path_factory):
 
 
 def test_install_has_the_cmake_package(prefix):
-    cmake_dir = prefix / "lib" / "cmake" / "aerolpv"
+    # The library and the CMake package in Debian's multiarch directory
+    # (lib/x86_64-linux-gnu), whatever the prefix; the licence in share/doc.
+    libdir = prefix / "lib" / MULTIARCH
+    assert (libdir / "libaerolpv.a").is_file() and not (prefix / "lib" / "libaerolpv.a").exists()
+    for name in ("LICENSE", "NOTICE"):
+        assert (prefix / "share" / "doc" / "aerolpv" / name).read_text() == (SOURCE_DIR / name).read_text()
+    # Man pages and completion (generated from the CLI's --help); never the JSBSim files.
+    if shutil.which("help2man") or os.environ.get("CI"):  # no man pages are built without help2man
+        assert (prefix / "share" / "man" / "man1" / "aerolpv.1.gz").is_file()
+    assert (prefix / "share" / "bash-completion" / "completions" / "aerolpv").is_file()
+    assert not (prefix / "share" / "aerolpv" / "data" / "jsbsim").exists()
+    cmake_dir = libdir / "cmake" / "aerolpv"
     for name in ("aerolpvConfig.cmake", "aerolpvConfigVersion.cmake", "aerolpvTargets.cmake"):
         assert (cmake_dir / name).is_file(), name
     targets = (cmake_dir / "aerolpvTargets.cmake").read_text()

@@ -88,3 +88,16 @@ def test_version_check_of_the_package(prefix, tmp_path):
             f"find_package(aerolpv {request} REQUIRED)\n")
         out = configure(tmp_path / "src", tmp_path / f"build-{request}", prefix)
         assert (out.returncode == 0) == ok, f"find_package(aerolpv {request}):\n{out.stdout}{out.stderr}"
+
+
+def test_every_install_of_the_data_leaves_out_jsbsim():
+    # data/jsbsim (third-party files under LGPL-2.1 or GPL) is read from the
+    # source tree only: each install rule that copies data/ excludes it
+    # (docs/licences.md). The generated install scripts show the rules as
+    # CMake will run them, also before any data/jsbsim exists.
+    rules = []
+    for script in BUILD_DIR.rglob("cmake_install.cmake"):
+        rules += [line for line in script.read_text().splitlines()
+                  if line.strip().startswith("file(INSTALL") and f'FILES "{SOURCE_DIR}/data/"' in line]
+    assert len(rules) >= 2, rules  # share/aerolpv/data and the Python package's copy
+    assert all('REGEX "/jsbsim$" EXCLUDE' in rule for rule in rules), rules

@@ -28,6 +28,7 @@ PACKAGES=(
   libmatio-dev        # pkg_check_modules(MATIO): the MATLAB .mat export
   # SDP solver (LPV analysis and synthesis) and the second solvers the tests check it against
   libdsdp-dev         # find_library(dsdp): the SDP solver behind sdp/
+  libopenblas0-pthread  # the BLAS/LAPACK of DSDP and csdp: with the reference BLAS LpvSynthesis.ClosedLoopAlongRhoEqualsSinT fails, with ATLAS csdp exits 3 (docs/dependencies.md)
   coinor-csdp         # the csdp program: second SDP solver in tests/sdp
   python3-cvxopt      # import cvxopt: third SDP solver in tests/sdp (cvxopt_solve_sdpa.py)
   # tests and benchmarks

@@ -38,6 +38,8 @@ EVIDENCE = {
     "nlohmann-json3-dev": ("CMakeLists.txt", r"find_package\(nlohmann_json "),
     "libmatio-dev": ("CMakeLists.txt", r"pkg_check_modules\(MATIO .* matio\)"),
     "libdsdp-dev": ("CMakeLists.txt", r"find_library\(DSDP_LIBRARY dsdp "),
+    # The BLAS/LAPACK that DSDP and csdp load: the SDP tests were checked with it (docs/dependencies.md).
+    "libopenblas0-pthread": ("tests/lpv/lpv_synthesis_test.cc", r"TEST\(LpvSynthesis, ClosedLoopAlongRhoEqualsSinT\)"),
     "coinor-csdp": ("tests/sdp/sdp_solver_test.cc", r"command -v csdp"),
     "python3-cvxopt": ("tests/sdp/cvxopt_solve_sdpa.py", r"^import cvxopt"),
     "libgtest-dev": ("tests/CMakeLists.txt", r"find_package\(GTest REQUIRED\)"),

@@ -139,12 +139,12 @@ def completion_script(subcommands, main_options, sub_options):
         patterns = "|".join(by_kind[key])
         lines.append(f"        {patterns})")
         if key[0] == "choices":
-            lines.append(f"            COMPREPLY=($(compgen -W '{bash_word_list(key[1])}' -- \"$cur\"))")
+            lines.append(f"            mapfile -t COMPREPLY < <(compgen -W '{bash_word_list(key[1])}' -- \"$cur\")")
         elif key[0] == "number":
             lines.append("            COMPREPLY=()")
         else:
             lines.append("            compopt -o filenames 2>/dev/null")
-            lines.append("            COMPREPLY=($(compgen -f -- \"$cur\"))")
+            lines.append("            mapfile -t COMPREPLY < <(compgen -f -- \"$cur\")")
         lines.append("            return")
         lines.append("            ;;")
     lines += [
@@ -161,7 +161,7 @@ def completion_script(subcommands, main_options, sub_options):
         lines += [f"        {s})", f"            words='{bash_word_list(sorted(sub_options[s]))}'", "            ;;"]
     lines += [
         "    esac",
-        '    COMPREPLY=($(compgen -W "$words" -- "$cur"))',
+        '    mapfile -t COMPREPLY < <(compgen -W "$words" -- "$cur")',
         "} &&",
         "    complete -F _aerolpv aerolpv",
         "",

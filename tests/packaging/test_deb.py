@@ -343,6 +343,8 @@ def test_unpacked_bash_completion(root, tmp_path):
     assert complete(root, "aerolpv trim --alpha ", tmp_path) == []
     (tmp_path / "some_aircraft_dir").mkdir()
     assert complete(root, "aerolpv trim --data-dir some_air", tmp_path) == ["some_aircraft_dir"]
+    (tmp_path / "with space").mkdir()  # one candidate, not split at the blank
+    assert complete(root, "aerolpv trim --data-dir with", tmp_path) == ["with space"]
 
 
 def test_unpacked_binaries_are_stripped_without_rpath(root):

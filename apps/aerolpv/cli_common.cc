@@ -215,13 +215,21 @@ FlightPoint FlightPointOptions::point() const {
 }
 
 void FlightPointOptions::add_to(CLI::App* app, bool required) {
-  auto* a = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper: 2.29)");
+  alpha_ = app->add_option("--alpha", alpha_deg,
+                           "Angle of attack, deg (paper: 2.29; required, except for an aircraft without a "
+                           "stabilizer, which starts from the level trim at --speed and --altitude)");
   auto* v = app->add_option("--speed", speed_m_s, "True airspeed, m/s (paper: 203)");
   auto* h = app->add_option("--altitude", altitude_m, "Altitude, m (paper: 7000)");
+  required_ = required;
   if (required) {
-    a->required();
     v->required();
     h->required();
+  }
+}
+
+void FlightPointOptions::require_alpha_for(const Aircraft& aircraft) const {
+  if (required_ && aircraft.effectors.stabilizer && alpha_ != nullptr && alpha_->count() == 0) {
+    throw InputError("--alpha is required (the start is the trim at that angle of attack, deg)");
   }
 }
 

@@ -110,6 +110,14 @@ struct FlightPointOptions {
   void add_to(CLI::App* app, bool required);
   /// The point in SI.
   FlightPoint point() const;
+  /// With `required`, --alpha is needed for an aircraft with a stabilizer
+  /// (its start is the trim at that alpha); one without starts from the
+  /// level trim at (V, h). @throws InputError when it is missing.
+  void require_alpha_for(const Aircraft& aircraft) const;
+
+ private:
+  CLI::Option* alpha_ = nullptr;
+  bool required_ = false;
 };
 
 /// Set by SIGINT/SIGTERM; long commands poll it and stop cleanly.

@@ -75,6 +75,7 @@ Command register_compare(CLI::App& app) {
     }
     o.signals = parse_input_specs(args->inputs, std::filesystem::current_path());
     const auto ac = args->aircraft.load();
+    args->point.require_alpha_for(*ac);
     const AeroOptions aero = args->aircraft.aero_options();
     const ComparisonResult result = compare_models(ac, aero, o, &interrupt_flag());
     if (interrupt_flag().load()) {

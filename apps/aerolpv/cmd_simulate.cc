@@ -58,6 +58,7 @@ Command register_simulate(CLI::App& app) {
     o.factory = args->model_flags->options_at(o.start);
     check_writable(args->out);
     const auto ac = args->aircraft.load();
+    args->point.require_alpha_for(*ac);
     const AeroOptions aero = args->aircraft.aero_options();
     const InputSignals signals = parse_input_specs(args->inputs, std::filesystem::current_path());
     const TrimmedSimulation sim_run = run_trimmed_simulation(ac, aero, o, signals, &interrupt_flag());

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "aerolpv/aero/expression_aero.h"
+#include "aerolpv/expr/expression_aero.h"
 #include "aerolpv/tables/table.h"
 
 namespace aerolpv {

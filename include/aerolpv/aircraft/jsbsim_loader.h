@@ -4,7 +4,7 @@
 /// layout, with its engines in `Engines/`, `engine/` or the repository's
 /// `engine/` folder) for the longitudinal rigid-body model: metrics, mass and
 /// balance (empty weight, point masses, fuel), the aerodynamic functions and
-/// axes compiled into one expression graph (aero/expression_aero.h), and the
+/// axes compiled into one expression graph (expr/expression_aero.h), and the
 /// turbine engines' idle and maximum thrust.
 ///
 /// The aircraft flies in a fixed configuration the user chooses (flaps, gear,

@@ -163,11 +163,12 @@ std::pair<bool, bool> flat_ends(const Table2D& t, bool rows) {
 
 int FunctionCompiler::table(const XmlFile& f, const pugi::xml_node& t) {
   ++table_count_;
-  const pugi::xml_node parent_fn = t.parent();
+  // An unnamed table is named after the function that holds it and its line.
+  pugi::xml_node fn = t.parent();
+  while (fn && std::string(fn.name()) != "function") fn = fn.parent();
   std::string name = t.attribute("name").value();
   if (name.empty()) {
-    name = fmt::format("{}:{}", parent_fn.attribute("name") ? parent_fn.attribute("name").value() : "table",
-                       f.line(t));
+    name = fmt::format("{}:{}", fn && fn.attribute("name") ? fn.attribute("name").value() : "table", f.line(t));
   }
   // Independent variables by lookup role.
   std::string role_prop[3];

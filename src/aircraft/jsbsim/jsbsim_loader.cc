@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The JSBSim aircraft importer: reads the metrics, mass balance, propulsion,
 // the elevator's range from the flight controls, and compiles the
-// aerodynamics into the expression graph of aero/expression_aero.h.
+// aerodynamics into the expression graph of expr/expression_aero.h.
 #include "aerolpv/aircraft/jsbsim_loader.h"
 
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <functional>
 #include <map>
 
-#include "aerolpv/aero/expression_aero.h"
+#include "aerolpv/expr/expression_aero.h"
 #include "aerolpv/core/units.h"
 
 namespace aerolpv::jsbsim {

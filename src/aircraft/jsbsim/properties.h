@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Internal to the JSBSim importer: JSBSim's standard properties as nodes of
-// the flight variables (aero/expression_aero.h), the metrics and the fixed
+// the flight variables (expr/expression_aero.h), the metrics and the fixed
 // configuration. docs/aircraft.md has the table.
 #pragma once
 

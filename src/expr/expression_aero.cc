@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "aerolpv/aero/expression_aero.h"
+#include "aerolpv/expr/expression_aero.h"
 
 #include <fmt/format.h>
 

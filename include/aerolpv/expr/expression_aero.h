@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 /// @file
-/// An aerodynamic model given as an expression graph (expr/graph.h): the lift,
+/// An aerodynamic model given as an expression graph (graph.h): the lift,
 /// drag and pitching-moment coefficients as functions of named flight
 /// variables. It knows no aircraft and no file format: an importer (for
 /// JSBSim files, aircraft/jsbsim_loader.h) compiles an aircraft's functions

@@ -376,8 +376,13 @@ LpvExport read_lpv_export(const std::filesystem::path& path) {
 }
 
 LpvExport lpv_export_from_json_unchecked(const json& j) {
-  if (!j.is_object() || j.value("format", std::string()) != "aerolpv-lpv-export") {
-    throw DataError("LPV export JSON: not an aerolpv LPV export (key 'format' != 'aerolpv-lpv-export')");
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "aerolpv-lpv-export") {
+    const std::string found = !j.is_object() || !j.contains("format") ? std::string("missing")
+                              : j["format"].is_string()                ? j["format"].dump()
+                                                                       : std::string(j["format"].type_name());
+    throw DataError(fmt::format("LPV export JSON: not an aerolpv LPV export (key 'format' is {}, not "
+                                "\"aerolpv-lpv-export\")", found));
   }
   auto text = [&](const char* name) {
     const json& v = key(j, name);

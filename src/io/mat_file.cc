@@ -142,7 +142,8 @@ class Reader {
     switch (v.var->class_type) {
       case MAT_C_DOUBLE:
         require_data(v.var, MAT_T_DOUBLE, n, sizeof(double), name);
-        std::memcpy(out.data(), d, n * sizeof(double));
+        // n == 0: no data pointer, and memcpy's arguments must not be null.
+        if (n > 0) std::memcpy(out.data(), d, n * sizeof(double));
         break;
       case MAT_C_UINT8:
         require_data(v.var, MAT_T_UINT8, n, sizeof(uint8_t), name);

@@ -20,6 +20,16 @@ inline const nlohmann::json& required(const nlohmann::json& j, const char* key, 
   return j.at(key);
 }
 
+/// `j[key]` as a string, `fallback` when the entry is absent; InputError
+/// "<where>.<key> = <value> must be a string" for anything else (null too).
+inline std::string optional_string(const nlohmann::json& j, const char* key, const std::string& fallback,
+                                   const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_string()) throw InputError(fmt::format("{}.{} = {} must be a string", where, key, v.dump()));
+  return v.get<std::string>();
+}
+
 /// An array of strings (names), or InputError naming `where`.
 inline std::vector<std::string> string_list(const nlohmann::json& j, const std::string& where) {
   if (!j.is_array()) throw InputError(fmt::format("{} must be an array of names", where));

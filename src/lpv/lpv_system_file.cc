@@ -184,7 +184,8 @@ json lpv_system_to_json(const GriddedLpvSystem& s) {
 }
 
 GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context) {
-  if (!j.is_object() || j.value("format", std::string()) != kLpvSystemFormat) {
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != kLpvSystemFormat) {
     throw InputError(fmt::format("{}: not an LPV system (\"format\" must be \"{}\")", context, kLpvSystemFormat));
   }
   std::vector<SchedulingParameter> params;
@@ -196,7 +197,7 @@ GriddedLpvSystem lpv_system_from_json(const json& j, const std::string& context)
     const json& name = internal::required(jp[i], "name", where);
     if (!name.is_string()) throw InputError(fmt::format("{}.name must be a string", where));
     p.name = name.get<std::string>();
-    p.unit = jp[i].value("unit", std::string());
+    p.unit = internal::optional_string(jp[i], "unit", std::string(), where);
     const json& grid = internal::required(jp[i], "grid", where);
     if (!grid.is_array()) throw InputError(fmt::format("{}.grid must be an array of numbers", where));
     for (const auto& g : grid) {
@@ -248,7 +249,8 @@ bool is_lpv_system_file(const fs::path& path) {
   try {
     if (ext == ".json") {
       const json j = json::parse(read_text_file(path));
-      return j.is_object() && j.value("format", std::string()) == kLpvSystemFormat;
+      return j.is_object() && j.contains("format") && j["format"].is_string() &&
+             j["format"].get<std::string>() == kLpvSystemFormat;
     }
     if (ext == ".mat") {
       MatFileReader r(path, "an LPV system file");

@@ -84,7 +84,7 @@ GriddedLpvSystem load_plant(const json& j, const fs::path& base_dir, const std::
 lti::StateSpace block(const json& j, const std::string& where) {
   const auto inputs = string_list(required(j, "inputs", where), where + ".inputs");
   const auto outputs = string_list(required(j, "outputs", where), where + ".outputs");
-  const std::string name = j.value("name", std::string());
+  const std::string name = internal::optional_string(j, "name", std::string(), where);
   if (j.contains("transfer_function")) {
     const json& tf = j["transfer_function"];
     if (inputs.size() != 1 || outputs.size() != 1) {

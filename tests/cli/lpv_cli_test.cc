@@ -4,6 +4,8 @@
 // run, one-line errors with exit code 2 and no partial output file.
 
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -119,6 +121,54 @@ TEST(LpvCli, BadInputIsOneLineExitTwoAndNoFile) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+
+// Optional entries of the LPV files with null or another wrong type (found
+// by mutating system files through the CLI: "unit": null was an internal
+// error, exit 3): exit 2, one line naming the entry, no output file.
+TEST(LpvCli, NullOrWrongTypeInAnOptionalEntryIsExitTwoNamingIt) {
+  const nlohmann::json sys = lpv::lpv_system_to_json(lpv::testing::delta_commutator());
+  const fs::path out = testing::cli_scratch_dir() / "never_written.json";
+  struct Case {
+    std::string tag;
+    nlohmann::json file;
+    std::string expected;
+  };
+  std::vector<Case> cases;
+  nlohmann::json j = sys;
+  j["parameters"][0]["unit"] = nullptr;
+  cases.push_back({"unit_null", j, "parameters[0].unit = null must be a string"});
+  j = sys;
+  j["parameters"][0]["unit"] = 3;
+  cases.push_back({"unit_number", j, "parameters[0].unit = 3 must be a string"});
+  j = sys;
+  j["format"] = nullptr;
+  cases.push_back({"format_null", j, "key 'format' is null"});
+  j = sys;
+  j["parameters"][0]["rate_max"] = "fast";
+  cases.push_back({"rate_string", j, "parameters[0].rate_max = \"fast\" must be a number or null"});
+  for (const auto& c : cases) {
+    const fs::path file = testing::cli_scratch_dir() / (c.tag + ".json");
+    std::ofstream(file) << c.file.dump(1);
+    const auto r = run_cli("lpv-norm " + file.string() + " --report " + out.string(), "null_" + c.tag);
+    EXPECT_EQ(r.code, 2) << c.tag << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.tag << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.tag;
+  }
+  // A block's optional "name" in a synthesis problem.
+  const fs::path dir = fs::path(AEROLPV_TEST_SOURCE_DIR) / ".." / "examples" / "lpv";
+  nlohmann::json problem = nlohmann::json::parse(testing::slurp(dir / "rotation_problem.json"));
+  problem["plant"]["file"] = (dir / "rotation_plant.json").string();
+  problem["blocks"][0]["name"] = nullptr;
+  const fs::path pfile = testing::cli_scratch_dir() / "name_null_problem.json";
+  std::ofstream(pfile) << problem.dump(1);
+  const auto r = run_cli("lpv-synthesize " + pfile.string() + " --out " + out.string(), "null_block_name");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("blocks[0].name = null must be a string"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -81,6 +81,38 @@ TEST(LpvSystemFile, BadFilesNameTheEntry) {
   EXPECT_FALSE(fs::exists(txt));
 }
 
+// A static gain (no states: A, B and C have 0 elements, as in a
+// state-feedback controller) through .mat and .json. The .mat reader once
+// passed matio's null data pointer of an empty variable to memcpy (UBSan,
+// src/io/mat_file.cc).
+TEST(LpvSystemFile, StaticGainWithNoStatesRoundTrips) {
+  SchedulingParameter rho{"rho", "rad", {-1.0, 0.0, 2.0}, -3.0, 3.0};
+  const GriddedLpvSystem gain = GriddedLpvSystem::from_function({rho}, [](const Eigen::VectorXd& r) {
+    Eigen::MatrixXd D(2, 1);
+    D << 1.0 + r(0), -2.0 * r(0);
+    return lti::make_state_space(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(2, 0), D, {},
+                                 {"y"}, {"u1", "u2"});
+  });
+  for (const char* ext : {".json", ".mat"}) {
+    const fs::path p = aerolpv::testing::cli_scratch_dir() / (std::string("static_gain") + ext);
+    write_lpv_system(gain, p);
+    const GriddedLpvSystem back = read_lpv_system_file(p);
+    EXPECT_EQ(back.num_states(), 0) << ext;
+    ASSERT_EQ(back.num_nodes(), 3) << ext;
+    EXPECT_EQ(back.parameters()[0].grid, gain.parameters()[0].grid) << ext;
+    EXPECT_EQ(back.parameters()[0].rate_max, 3.0) << ext;
+    EXPECT_EQ(back.input_names(), gain.input_names()) << ext;
+    EXPECT_EQ(back.output_names(), gain.output_names()) << ext;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(back.node(k).A.size(), 0) << ext;
+      EXPECT_EQ(back.node(k).B.rows(), 0) << ext;
+      EXPECT_EQ(back.node(k).C.cols(), 0) << ext;
+      EXPECT_TRUE(back.node(k).D == gain.node(k).D) << ext << " node " << k;
+    }
+    EXPECT_EQ(back.node(2).D(1, 0), -4.0) << ext;
+  }
+}
+
 TEST(BasisText, ValuesAndGradientsMatchTheFormulas) {
   SchedulingParameter a{"alpha", "rad", {0.0, 0.1, 0.2}}, v{"speed", "m/s", {150.0, 200.0}};
   const GriddedLpvSystem s = GriddedLpvSystem::from_function({a, v}, [](const Eigen::VectorXd&) {

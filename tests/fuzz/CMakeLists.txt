@@ -43,16 +43,21 @@ list(APPEND AEROLPV_FUZZ_TARGETS lpv_export_json lpv_mat)
 set(AEROLPV_FUZZ_EXPORT_SOURCES
   ${PROJECT_SOURCE_DIR}/src/io/lpv_export.cc ${PROJECT_SOURCE_DIR}/src/io/mat_export.cc
   ${PROJECT_SOURCE_DIR}/src/io/mat_file.cc)
+# The LPV input files (issue 25): the system file (.json and .mat, also the
+# controller file) and the synthesis problem; whole library too.
+list(APPEND AEROLPV_FUZZ_TARGETS lpv_system_json lpv_system_mat synthesis_problem)
+set(AEROLPV_FUZZ_LPV_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/lpv/lpv_system_file.cc ${PROJECT_SOURCE_DIR}/src/lpv/synthesis_problem.cc)
 
 if(AEROLPV_SANITIZE)
   # The sanitized library's own objects: the parser and export-reader
   # sources get the coverage instrumentation there (a source property also
   # keeps them out of unity batches), and every target links the library.
   # clang refuses a precompiled header built without the flag, so these
-  # seven files also skip the library's PCH.
-  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES}
+  # nine files also skip the library's PCH.
+  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES} ${AEROLPV_FUZZ_LPV_SOURCES}
     TARGET_DIRECTORY aerolpv APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES}
+  set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES} ${AEROLPV_FUZZ_LPV_SOURCES}
     TARGET_DIRECTORY aerolpv PROPERTY SKIP_PRECOMPILE_HEADERS ON)
   set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv)
 else()
@@ -75,6 +80,13 @@ else()
   set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv_fuzz_parsers)
   set(AEROLPV_FUZZ_LINK_lpv_export_json aerolpv_fuzz_export)
   set(AEROLPV_FUZZ_LINK_lpv_mat aerolpv_fuzz_export)
+  add_library(aerolpv_fuzz_lpv STATIC ${AEROLPV_FUZZ_LPV_SOURCES})
+  target_include_directories(aerolpv_fuzz_lpv PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(aerolpv_fuzz_lpv PUBLIC aerolpv_fuzz_export)
+  target_compile_options(aerolpv_fuzz_lpv PRIVATE -fsanitize=fuzzer-no-link)
+  foreach(name lpv_system_json lpv_system_mat synthesis_problem)
+    set(AEROLPV_FUZZ_LINK_${name} aerolpv_fuzz_lpv)
+  endforeach()
 endif()
 
 foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)

@@ -79,6 +79,9 @@ endif()
 
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE AEROLPV_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
+# The interior-point SDP solver's inner loops stay a translation unit of
+# their own (not batched with unrelated code by the unity build).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sdp/interior_point.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(aerolpv ${AEROLPV_SOURCES})
 add_library(aerolpv::aerolpv ALIAS aerolpv)
 # aerolpv/version.h, generated from project(VERSION): the one version string.

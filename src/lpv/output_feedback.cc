@@ -150,7 +150,10 @@ Gains reconstruct(const PartitionedPlant& p, const NodeLyapunov& L, double gamma
   sdp::AffineMatrix floor(Eigen::MatrixXd::Constant(1, 1, -gamma));  // t >= -gamma
   floor.add_term(t, Eigen::MatrixXd::Constant(1, 1, -1.0));
   prob.add_lmi("t >= -gamma", floor);
-  const sdp::SdpSummary s = sdp::solve(prob, sdp_options);
+  // SdpOptions::sdpa_path keeps the synthesis stages, not these small SDPs.
+  sdp::SdpOptions options = sdp_options;
+  options.sdpa_path.clear();
+  const sdp::SdpSummary s = sdp::solve(prob, options);
   Gains g;
   if (s.x.size() == 0 || !(s.x(t) < -strictness)) {
     g.message = fmt::format("controller reconstruction LMI not strictly feasible (t = {:.3e}): {}",

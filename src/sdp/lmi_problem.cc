@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/sdp/lmi_problem.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -80,10 +82,23 @@ MatrixVariable LmiProblem::add_matrix(std::string name, int rows, int cols) {
 }
 
 namespace {
-// True if `m` equals its transpose to 1e-9 relative to its largest entry.
-bool nearly_symmetric(const Eigen::MatrixXd& m) {
+// Empty if every entry of `m` is finite and `m` equals its transpose to 1e-9
+// relative to its largest entry; else what is wrong, with the entry.
+std::string finite_symmetric_problem(const Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!std::isfinite(m(i, j))) return fmt::format("entry ({}, {}) is {}; every entry must be finite", i + 1, j + 1, m(i, j));
   const double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
-  return (m - m.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale;
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = j + 1; i < m.rows(); ++i) {
+      if (std::abs(m(i, j) - m(j, i)) > 1e-9 * scale) {
+        return fmt::format("it is not symmetric: entry ({}, {}) = {} but ({}, {}) = {} (allowed difference "
+                           "1e-9 * max(1, largest |entry|) = {:.3g})", i + 1, j + 1, m(i, j), j + 1, i + 1,
+                           m(j, i), 1e-9 * scale);
+      }
+    }
+  }
+  return {};
 }
 }  // namespace
 
@@ -95,8 +110,8 @@ void LmiProblem::add_lmi(std::string name, const AffineMatrix& F, double margin)
   if (!std::isfinite(margin) || margin < 0.0) {
     throw InputError(fmt::format("LMI '{}': margin = {} must be finite and >= 0", name, margin));
   }
-  if (!F.constant().allFinite() || !nearly_symmetric(F.constant())) {
-    throw InputError(fmt::format("LMI '{}': the constant term is not finite and symmetric", name));
+  if (const std::string bad = finite_symmetric_problem(F.constant()); !bad.empty()) {
+    throw InputError(fmt::format("LMI '{}': the constant term: {}", name, bad));
   }
   AffineMatrix sym(Eigen::MatrixXd(0.5 * (F.constant() + F.constant().transpose())));
   for (const auto& [var, coeff] : F.terms()) {
@@ -104,9 +119,8 @@ void LmiProblem::add_lmi(std::string name, const AffineMatrix& F, double margin)
       throw InputError(fmt::format("LMI '{}': variable index {} is not one of the {} variables", name,
                                    var, num_variables()));
     }
-    if (!coeff.allFinite() || !nearly_symmetric(coeff)) {
-      throw InputError(fmt::format("LMI '{}': the coefficient of {} is not finite and symmetric",
-                                   name, variable_names_[var]));
+    if (const std::string bad = finite_symmetric_problem(coeff); !bad.empty()) {
+      throw InputError(fmt::format("LMI '{}': the coefficient of {}: {}", name, variable_names_[var], bad));
     }
     if (coeff.cwiseAbs().maxCoeff() > 0.0) sym.add_term(var, 0.5 * (coeff + coeff.transpose()));
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Determinism: the same CLI command gives bit-identical output files across
-// runs, and (for the OpenMP-parallel trim-map) across thread counts.
+// runs, and (for the OpenMP-parallel trim-map and the SDP layer) across
+// thread counts.
 #include <string>
 #include <vector>
 
@@ -58,6 +59,26 @@ TEST(ReliabilityDeterminism, TrimMapIsBitIdenticalAcrossRunsAndThreadCounts) {
   ASSERT_FALSE(ca.empty());
   EXPECT_TRUE(ca == slurp(dir / "b.csv")) << "trim-map differs between 1 and 2 threads";
   EXPECT_TRUE(slurp(dir / "b.csv") == slurp(dir / "c.csv")) << "trim-map differs between two runs";
+}
+
+// The SDP layer (aerolpv's interior-point method, and Eigen's products
+// inside it, which may use OpenMP threads for large sizes): the Wu et al.
+// output-feedback synthesis writes a byte-identical controller at 1 and 2
+// threads and in two runs.
+TEST(ReliabilityDeterminism, SynthesisControllerIsBitIdenticalAcrossRunsAndThreadCounts) {
+  ScratchDir dir("determinism_synthesis");
+  const std::string problem = std::string(AEROLPV_TEST_SOURCE_DIR) + "/../examples/lpv/rotation_problem.json";
+  const std::vector<std::string> args = {"lpv-synthesize", problem, "--sdp-backend", "interior_point"};
+  const CliResult a = run_cli(with(args, {"--out", "a.json"}), dir.path(), {"OMP_NUM_THREADS=1"});
+  const CliResult b = run_cli(with(args, {"--out", "b.json"}), dir.path(), {"OMP_NUM_THREADS=2"});
+  const CliResult c = run_cli(with(args, {"--out", "c.json"}), dir.path(), {"OMP_NUM_THREADS=2"});
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(c.code, 0) << c.err;
+  const std::string ka = slurp(dir / "a.json");
+  ASSERT_FALSE(ka.empty());
+  EXPECT_TRUE(ka == slurp(dir / "b.json")) << "the controller differs between 1 and 2 threads";
+  EXPECT_TRUE(slurp(dir / "b.json") == slurp(dir / "c.json")) << "the controller differs between two runs";
 }
 
 }  // namespace

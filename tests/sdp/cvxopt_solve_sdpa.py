@@ -1,7 +1,12 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
 """Solves an SDPA sparse file (.dat-s) with cvxopt's solvers.sdp and prints
-the optimal objective and the status: the second solver of the SDP tests.
+one line, the second solver's own report for the SDP tests to judge
+(tests/sdp/second_solver_reports.h):
+
+    status primal_objective dual_objective gap relative_gap primal_infeasibility dual_infeasibility
+
+("nan" where cvxopt gives None).
 
 SDPA's problem is  min c'x  s.t.  sum_i x_i F_i - F_0 >= 0  (one block per
 LMI); cvxopt's is  min c'x  s.t.  h_k - sum_i x_i G_ik >= 0, so h_k = -F_0k
@@ -51,7 +56,10 @@ def main():
     solvers.options["reltol"] = 1e-9
     solvers.options["feastol"] = 1e-9
     sol = solvers.sdp(cvxopt.matrix(c), Gs=Gs, hs=hs)
-    print(sol["status"], repr(sol["primal objective"]) if sol["x"] is not None else "nan")
+    keys = ["primal objective", "dual objective", "gap", "relative gap",
+            "primal infeasibility", "dual infeasibility"]
+    values = [sol.get(k) for k in keys]
+    print(sol["status"], " ".join("nan" if v is None else repr(float(v)) for v in values))
 
 
 if __name__ == "__main__":

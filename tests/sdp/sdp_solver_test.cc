@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The SDP layer against closed-form optima, a second solver (csdp on the
-// SDPA export) and infeasible / unbounded problems.
+// The SDP layer, both backends, against closed-form optima, second solvers
+// (csdp and cvxopt on the SDPA export) and infeasible / unbounded problems.
 #include "aerolpv/sdp/sdp_solver.h"
 
 #include <cmath>
@@ -10,6 +10,10 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <string>
+#include <utility>
+
+#include <sys/wait.h>
 
 #include <fmt/format.h>
 
@@ -18,13 +22,44 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/sdp/sdpa_format.h"
+#include "sdp/second_solver_reports.h"
 
 namespace aerolpv::sdp {
 namespace {
 
+// Every test with both backends: aerolpv's interior-point method and DSDP
+// (the default).
+constexpr SdpBackend kBackends[] = {SdpBackend::kInteriorPoint, SdpBackend::kDsdp};
+
+SdpOptions with(SdpBackend b) {
+  SdpOptions o;
+  o.backend = b;
+  return o;
+}
+
+// Runs a shell command; its exit code and everything it printed on stdout.
+std::pair<int, std::string> run_and_capture(const std::string& cmd) {
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed: " + cmd};
+  std::string text;
+  char buf[4096];
+  size_t got = 0;
+  while ((got = std::fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, got);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+// csdp's parameter file: its documented defaults, printlevel 1.
+void write_csdp_parameters(const std::filesystem::path& path) {
+  std::ofstream(path) << "axtol=1.0e-8\natytol=1.0e-8\nobjtol=1.0e-8\npinftol=1.0e8\ndinftol=1.0e8\n"
+                         "maxiter=100\nminstepfrac=0.90\nmaxstepfrac=0.97\nminstepp=1.0e-8\nminstepd=1.0e-8\n"
+                         "usexzgap=1\ntweakgap=0\naffine=0\nprintlevel=1\nperturbobj=1\nfastmode=0\n";
+}
+
 // max y  s.t. diag(1,2,3) - y E_31 >= 0 with E_31 the (3,1)/(1,3) unit pair:
 // y^2 <= 1 * 3, so y* = sqrt(3). Fails if an off-diagonal entry lands in the
-// wrong place of DSDP's packed storage or is counted twice.
+// wrong place of DSDP's packed storage (or the interior-point method's
+// upper-triangle terms) or is counted twice.
 TEST(SdpSolver, OffDiagonalStorageMatchesTheClosedForm) {
   LmiProblem p;
   const int y = p.add_scalar("y");
@@ -36,10 +71,12 @@ TEST(SdpSolver, OffDiagonalStorageMatchesTheClosedForm) {
   F.add_term(y, E);
   p.add_lmi("probe", F);
   p.set_objective_coefficient(y, -1.0);
-  const SdpSummary s = solve(p);
-  ASSERT_EQ(s.status, SdpStatus::kOptimal) << s.FullReport();
-  EXPECT_NEAR(s.x(y), std::sqrt(3.0), 1e-6);
-  EXPECT_TRUE(s.verified);
+  for (SdpBackend b : kBackends) {
+    const SdpSummary s = solve(p, with(b));
+    ASSERT_EQ(s.status, SdpStatus::kOptimal) << to_string(b) << "\n" << s.FullReport();
+    EXPECT_NEAR(s.x(y), std::sqrt(3.0), 1e-6) << to_string(b);
+    EXPECT_TRUE(s.verified);
+  }
 }
 
 // min t s.t. M <= t I has the optimum lambda_max(M) (Eigen's eigenvalues as
@@ -58,11 +95,13 @@ TEST(SdpSolver, LargestEigenvalueOfRandomMatrices) {
     F.add_term(t, -Eigen::MatrixXd::Identity(n, n));
     p.add_lmi("M - t I <= 0", F);
     p.set_objective_coefficient(t, 1.0);
-    const SdpSummary s = solve(p);
-    ASSERT_EQ(s.status, SdpStatus::kOptimal) << s.FullReport();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
-    EXPECT_NEAR(s.x(t), es.eigenvalues().maxCoeff(), 1e-6 * std::max(1.0, std::abs(s.x(t))))
-        << "n = " << n;
+    for (SdpBackend b : kBackends) {
+      const SdpSummary s = solve(p, with(b));
+      ASSERT_EQ(s.status, SdpStatus::kOptimal) << to_string(b) << "\n" << s.FullReport();
+      EXPECT_NEAR(s.x(t), es.eigenvalues().maxCoeff(), 1e-6 * std::max(1.0, std::abs(s.x(t))))
+          << "n = " << n << ", " << to_string(b);
+    }
   }
 }
 
@@ -91,9 +130,11 @@ TEST(SdpSolver, LyapunovTraceMinimumIsTheLyapunovEquationSolution) {
                       Eigen::MatrixXd(Eigen::Matrix3d::Identity());
   p.add_lmi("A'P + PA + I <= 0", lyap);
   for (int j = 0; j < n; ++j) p.set_objective_coefficient(P.first_index + (j == 0 ? 0 : j == 1 ? 3 : 5), 1.0);
-  const SdpSummary s = solve(p);
-  ASSERT_EQ(s.status, SdpStatus::kOptimal) << s.FullReport();
-  EXPECT_NEAR(s.primal_objective, Pref.trace(), 1e-5 * Pref.trace());
+  for (SdpBackend b : kBackends) {
+    const SdpSummary s = solve(p, with(b));
+    ASSERT_EQ(s.status, SdpStatus::kOptimal) << to_string(b) << "\n" << s.FullReport();
+    EXPECT_NEAR(s.primal_objective, Pref.trace(), 1e-5 * Pref.trace()) << to_string(b);
+  }
 }
 
 TEST(SdpSolver, InfeasibleLmisAreReportedNotThrown) {
@@ -106,10 +147,12 @@ TEST(SdpSolver, InfeasibleLmisAreReportedNotThrown) {
   p.add_lmi("x >= 1", ge1);
   p.add_lmi("x <= -1", le_m1);
   p.set_objective_coefficient(x, 1.0);
-  const SdpSummary s = solve(p);
-  EXPECT_EQ(s.status, SdpStatus::kInfeasible) << s.FullReport();
-  EXPECT_FALSE(s.usable());
-  EXPECT_FALSE(s.verified);
+  for (SdpBackend b : kBackends) {
+    const SdpSummary s = solve(p, with(b));
+    EXPECT_EQ(s.status, SdpStatus::kInfeasible) << to_string(b) << "\n" << s.FullReport();
+    EXPECT_FALSE(s.usable());
+    EXPECT_FALSE(s.verified);
+  }
 }
 
 TEST(SdpSolver, InfeasibleMatrixLmiIsReported) {
@@ -121,9 +164,13 @@ TEST(SdpSolver, InfeasibleMatrixLmiIsReported) {
   p.add_lmi("P >= I", -P.expr() + Eigen::MatrixXd(Eigen::Matrix2d::Identity()));
   p.add_lmi("A'P + PA >= I", -(P.expr() * Eigen::MatrixXd(A)).plus_transpose() +
                                  Eigen::MatrixXd(Eigen::Matrix2d::Identity()));
-  const SdpSummary s = solve(p);
-  EXPECT_NE(s.status, SdpStatus::kOptimal) << s.FullReport();
-  EXPECT_FALSE(s.verified);
+  for (SdpBackend b : kBackends) {
+    const SdpSummary s = solve(p, with(b));
+    EXPECT_NE(s.status, SdpStatus::kOptimal) << to_string(b) << "\n" << s.FullReport();
+    EXPECT_FALSE(s.verified);
+  }
+  // aerolpv's interior-point method proves it: a Farkas certificate, checked.
+  EXPECT_EQ(solve(p, with(SdpBackend::kInteriorPoint)).status, SdpStatus::kInfeasible);
 }
 
 TEST(SdpSolver, CostOnAnUnconstrainedVariableIsUnbounded) {
@@ -134,7 +181,7 @@ TEST(SdpSolver, CostOnAnUnconstrainedVariableIsUnbounded) {
   F.add_term(x, Eigen::MatrixXd::Constant(1, 1, 1.0));
   p.add_lmi("x <= 1", F);
   p.set_objective_coefficient(z, 1.0);
-  EXPECT_EQ(solve(p).status, SdpStatus::kUnbounded);
+  for (SdpBackend b : kBackends) EXPECT_EQ(solve(p, with(b)).status, SdpStatus::kUnbounded) << to_string(b);
 }
 
 TEST(SdpSolver, NonSymmetricLmiIsAnInputErrorNamingIt) {
@@ -153,7 +200,11 @@ TEST(SdpSolver, NonSymmetricLmiIsAnInputErrorNamingIt) {
 }
 
 // The SDPA export solved by csdp (coinor-csdp) gives the same optimum as
-// DSDP. csdp's "dual" objective in its solution file is our c'x.
+// the interior-point method and DSDP. csdp's "dual" objective in its solution file is our c'x. csdp's
+// answer is judged on its exit code, its printed objectives and its DIMACS
+// error measures (second_solver_reports.h): exit 3, "reduced accuracy",
+// which csdp 6.2.0 gives on some CPUs (AMD EPYC) for trial 0, counts only
+// with every DIMACS error <= 1e-6.
 TEST(SdpSolver, SdpaExportSolvedByCsdpMatchesDsdp) {
   if (std::system("command -v csdp >/dev/null 2>&1") != 0) {
     if (std::getenv("CI") != nullptr) FAIL() << "csdp is not installed (coinor-csdp)";
@@ -184,25 +235,38 @@ TEST(SdpSolver, SdpaExportSolvedByCsdpMatchesDsdp) {
     for (int j = 0; j < n; ++j)
       for (int i = j; i < n; ++i, ++k) c(k) = (i == j) ? W(i, i) : 2.0 * W(i, j);
     p.set_objective(c);
-    const SdpSummary s = solve(p);
+    const SdpSummary s = solve(p, with(SdpBackend::kInteriorPoint));
     ASSERT_EQ(s.status, SdpStatus::kOptimal) << s.FullReport();
+    const SdpSummary d = solve(p, with(SdpBackend::kDsdp));
+    ASSERT_EQ(d.status, SdpStatus::kOptimal) << d.FullReport();
+    EXPECT_NEAR(d.primal_objective, s.primal_objective, 1e-6 * std::max(1.0, std::abs(s.primal_objective)))
+        << "trial " << trial << ": DSDP against the interior-point method";
     const auto in = dir / fmt::format("p{}.dat-s", trial);
     const auto out = dir / fmt::format("p{}.sol", trial);
     write_sdpa(p, in);
-    const std::string cmd = fmt::format("csdp '{}' '{}' >/dev/null 2>&1", in.string(), out.string());
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    // csdp reads param.csdp from its working directory: ours, with csdp's
+    // documented defaults and printlevel 1 (the objectives and the DIMACS
+    // error measures), so that no file elsewhere changes the run.
+    write_csdp_parameters(dir / "param.csdp");
+    const std::string cmd = fmt::format("cd '{}' && csdp '{}' '{}' 2>&1", dir.string(), in.string(), out.string());
+    const auto [exit_code, text] = run_and_capture(cmd);
+    const cross_check::Verdict v =
+        cross_check::judge_csdp(cross_check::parse_csdp_output(exit_code, text), s.primal_objective);
+    ASSERT_TRUE(v.accepted) << "trial " << trial << ": " << v.reason;
     std::ifstream sol(out);
     Eigen::VectorXd y(p.num_variables());
     for (int i = 0; i < y.size(); ++i) sol >> y(i);
     ASSERT_TRUE(sol.good());
-    EXPECT_NEAR(c.dot(y), s.primal_objective, 1e-6 * std::max(1.0, std::abs(s.primal_objective)))
-        << "trial " << trial;
+    // Its y from the solution file, to the tolerance its exit code allows.
+    EXPECT_NEAR(c.dot(y), s.primal_objective,
+                cross_check::csdp_objective_tolerance(exit_code, c.dot(y), s.primal_objective))
+        << "trial " << trial << ", csdp exit " << exit_code;
   }
   std::filesystem::remove_all(dir);
 }
 
 // The same kind of problems, and an LPV-sized one, solved by cvxopt
-// (python3-cvxopt, solvers.sdp) from the SDPA export.
+// (python3-cvxopt, solvers.sdp) from the SDPA export, against both backends.
 TEST(SdpSolver, SdpaExportSolvedByCvxoptMatchesDsdp) {
   if (std::system("/usr/bin/python3 -c 'import cvxopt' >/dev/null 2>&1") != 0) {
     if (std::getenv("CI") != nullptr) FAIL() << "python3-cvxopt is not installed";
@@ -239,24 +303,23 @@ TEST(SdpSolver, SdpaExportSolvedByCvxoptMatchesDsdp) {
     p.add_lmi("bounded real lemma", L.build(), 1e-9);
     p.add_lmi("P > 0", -P.expr(), 1e-9);
     p.set_objective_coefficient(gam, 1.0);
-    const SdpSummary s = solve(p);
-    ASSERT_TRUE(s.usable()) << s.FullReport();
+    const SdpSummary s = solve(p, with(SdpBackend::kInteriorPoint));
+    ASSERT_EQ(s.status, SdpStatus::kOptimal) << s.FullReport();
+    const SdpSummary d = solve(p, with(SdpBackend::kDsdp));
+    ASSERT_TRUE(d.usable()) << d.FullReport();
+    EXPECT_NEAR(d.primal_objective, s.primal_objective, 1e-6 * std::max(1.0, std::abs(s.primal_objective)))
+        << "trial " << trial << ": DSDP against the interior-point method";
     const auto file = dir / fmt::format("brl{}.dat-s", trial);
     write_sdpa(p, file);
     const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", AEROLPV_TEST_SOURCE_DIR "/sdp/cvxopt_solve_sdpa.py",
                                         file.string());
-    FILE* pipe = popen(cmd.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    char buf[256] = {0};
-    const bool got = std::fgets(buf, sizeof buf, pipe) != nullptr;
-    pclose(pipe);
-    ASSERT_TRUE(got) << cmd;
-    std::istringstream line(buf);
-    std::string status;
-    double objective = 0.0;
-    line >> status >> objective;
-    ASSERT_EQ(status, "optimal") << buf;
-    EXPECT_NEAR(s.primal_objective, objective, 1e-5 * std::max(1.0, std::abs(objective))) << "trial " << trial;
+    const auto [exit_code, text] = run_and_capture(cmd);
+    ASSERT_EQ(exit_code, 0) << cmd << "\n" << text;
+    // cvxopt's own word (status 'optimal'), its residuals and gap, then both
+    // of its objectives against ours.
+    const cross_check::Verdict v =
+        cross_check::judge_cvxopt(cross_check::parse_cvxopt_output(text), s.primal_objective, 1e-6);
+    EXPECT_TRUE(v.accepted) << "trial " << trial << ": " << v.reason;
   }
   std::filesystem::remove_all(dir);
 }

@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 /// @file
-/// Solves an LmiProblem (sdp/lmi_problem.h) with DSDP 5.8 (Benson & Ye's
-/// dual-scaling interior-point method, Debian's libdsdp) and checks the
-/// answer independently: every LMI is evaluated at the returned x and its
+/// Solves an LmiProblem (sdp/lmi_problem.h) with aerolpv's primal-dual
+/// interior-point method or DSDP 5.8 (Benson & Ye's dual-scaling
+/// interior-point method, Debian's libdsdp), SdpOptions::backend, and checks
+/// the answer independently: every LMI is evaluated at the returned x and its
 /// largest eigenvalue is computed with Eigen. The solver's own word is never
 /// enough: `Summary::verified` is true only if every LMI holds at x.
 ///
 /// Options in, Summary out (the Ceres pattern). A failed or infeasible SDP is
 /// a Summary with a status and a message, never an exception.
 ///
-/// Mapping to DSDP's form `max b'y  s.t.  C - sum_i y_i A_i >= 0`:
-/// y = x, b = -c, and per LMI block C = -(F_0 + margin I), A_i = F_i.
+/// Mapping to both solvers' form `max b'y  s.t.  C - sum_i y_i A_i >= 0`,
+/// `|y_i| <= variable_bound`: y = x, b = -c, and per LMI block
+/// C = -(F_0 + margin I), A_i = F_i.
 #pragma once
 
 #include <array>
@@ -30,7 +32,7 @@
 namespace aerolpv::sdp {
 
 enum class SdpStatus {
-  kOptimal,           ///< solver converged and every LMI holds at x
+  kOptimal,           ///< solver converged and every LMI holds at x (interior point: and c'x is within max(1e-6, 10 gap_tolerance) of its dual bound)
   kFeasible,          ///< every LMI holds at x, but the solver stopped before proving optimality
   kInfeasible,        ///< the LMIs have no solution (DSDP: dual infeasible)
   kUnbounded,         ///< the objective is unbounded below (DSDP: primal infeasible)
@@ -55,25 +57,55 @@ namespace aerolpv::sdp {
 /// `optimal`, `feasible`, `infeasible`, `unbounded`, `numerical_failure`, `iteration_limit`, `not_solved`.
 std::string_view to_string(SdpStatus status);
 
+/// The SDP solver behind solve(). Both answers go through the same
+/// independent eigenvalue check of every LMI.
+enum class SdpBackend {
+  /// aerolpv's primal-dual interior-point method (Nesterov-Todd scaling,
+  /// Mehrotra predictor-corrector), written for many small dense blocks.
+  kInteriorPoint,
+  /// DSDP 5.8 (Benson & Ye's dual-scaling method, Debian's libdsdp); the default.
+  kDsdp,
+};
+}  // namespace aerolpv::sdp
+namespace aerolpv {
+template <>
+struct EnumNames<sdp::SdpBackend> {
+  static constexpr std::string_view kWhat = "SDP backend";
+  static constexpr std::array<std::pair<sdp::SdpBackend, std::string_view>, 2> kNames{{
+      {sdp::SdpBackend::kInteriorPoint, "interior_point"}, {sdp::SdpBackend::kDsdp, "dsdp"}}};
+};
+}  // namespace aerolpv
+namespace aerolpv::sdp {
+
+/// `interior_point`, `dsdp`.
+std::string_view to_string(SdpBackend backend);
+
 struct SdpOptions {
-  double gap_tolerance = 1e-8;      ///< DSDP's relative duality-gap tolerance
-  int max_iterations = 200;         ///< DSDP iteration limit
-  double variable_bound = 1e7;      ///< |x_i| <= bound (DSDP's y bounds)
+  /// The solver (both are checked the same way). DSDP stays the default
+  /// until the interior-point method also proves the synthesis stages
+  /// (docs/lpv.md, "The SDP solver").
+  SdpBackend backend = SdpBackend::kDsdp;
+  double gap_tolerance = 1e-8;      ///< relative duality-gap tolerance
+  int max_iterations = 200;         ///< iteration limit
+  double variable_bound = 1e7;      ///< |x_i| <= bound (DSDP's y bounds; a box in the interior-point method)
   /// An LMI holds at x when its largest eigenvalue (of F(x) + margin I) is
   /// at most `feasibility_tolerance * max(1, max |eigenvalue|)` and, for a
   /// strict LMI (margin > 0), F(x) itself is negative definite.
   double feasibility_tolerance = 1e-7;
-  bool verbose = false;             ///< DSDP's own iteration monitor to stdout
+  bool verbose = false;             ///< DSDP's own iteration monitor to stdout (DSDP only)
   /// Non-empty: the problem is also written there in SDPA format
-  /// (sdp/sdpa_format.h) before it is solved, for a second solver.
+  /// (sdp/sdpa_format.h) before it is solved, for a second solver. In a
+  /// synthesis: its stage SDPs (stage 2 overwrites stage 1), not the
+  /// controller reconstructions.
   std::filesystem::path sdpa_path;
 
   template <class Archive>
   void Serialize(Archive* a) {
+    a->Visit(field("backend", &backend).described("SDP solver: interior_point (aerolpv's) or dsdp"));
     a->Visit(field("gap_tolerance", &gap_tolerance).above(0).at_most(0.5)
-                 .described("DSDP's relative duality-gap tolerance"));
+                 .described("relative duality-gap tolerance of the SDP solver"));
     a->Visit(field("max_iterations", &max_iterations).at_least(1).at_most(100000)
-                 .described("DSDP's iteration limit"));
+                 .described("iteration limit of the SDP solver"));
     a->Visit(field("variable_bound", &variable_bound).above(0).at_most(1e15)
                  .described("bound on every decision variable, |x_i| <= bound"));
     a->Visit(field("feasibility_tolerance", &feasibility_tolerance).at_least(0).at_most(1)
@@ -94,14 +126,14 @@ struct LmiCheck {
 struct SdpSummary {
   SdpStatus status = SdpStatus::kNotSolved;
   std::string message = "solve was not called";
-  std::string solver_status;     ///< DSDP's own termination words
+  std::string solver_status;     ///< the backend's own termination words
   Eigen::VectorXd x;             ///< the decision variables (empty when none was returned)
   double primal_objective = 0.0; ///< c'x at the returned x
   double dual_objective = 0.0;   ///< the lower bound from the dual
   double gap = 0.0;              ///< |primal - dual| / max(1, |primal|)
   int iterations = 0;
-  double solve_time_s = 0.0;     ///< DSDP set-up and solve
-  double assembly_time_s = 0.0;  ///< conversion of the problem to DSDP's data
+  double solve_time_s = 0.0;     ///< the backend's set-up and solve (and phase 1, if run)
+  double assembly_time_s = 0.0;  ///< conversion of the problem to the backend's data
   double verification_time_s = 0.0;
   std::vector<LmiCheck> checks;  ///< one per LMI, in the problem's order
   bool verified = false;         ///< every LMI holds at x

@@ -133,9 +133,14 @@ TEST(LpvSdpBackends, RotationSynthesisStageOneAgreesWithDsdp) {
     expect_same(ipm.gamma_optimal, dsdp.gamma_optimal, file.filename().string() + ": stage-1 gamma, IPM vs DSDP");
     EXPECT_TRUE(fs::exists(sdpa));
   }
-  // With the files' own back-off, both give a verified controller with the same gamma.
-  for (const auto& file : files) {
-    SynthesisProblem p = read_synthesis_problem(file);
+  // With the file's own back-off, both give a verified controller with the
+  // same gamma (state feedback; the output-feedback one with DSDP is in
+  // lpv_synthesis_test.cc, with the interior-point method in
+  // ReliabilityDeterminism.SynthesisControllerIsBitIdenticalAcrossRunsAndThreadCounts).
+  {
+    SynthesisProblem p = read_synthesis_problem(files[0]);
+    const fs::path& file = files[0];
+    p.options.sdp = backend(sdp::SdpBackend::kInteriorPoint);
     const SynthesisResult ipm = solve_synthesis_problem(p);
     p.options.sdp = backend(sdp::SdpBackend::kDsdp);
     const SynthesisResult dsdp = solve_synthesis_problem(p);

@@ -21,6 +21,7 @@
 #include "aerolpv/trim/trim_request.h"
 #include "aircraft/jsbsim_toy_aircraft.h"
 #include "reliability/cli_process.h"
+#include "test_utilities/central_difference.h"
 
 namespace aerolpv {
 namespace {
@@ -158,17 +159,7 @@ TEST(JsbsimLoader, AutoDiffJacobianMatchesCentralDifferences) {
   const ModelJacobians j = model_jacobians(ac, opt, x, u);
   for (int k = 0; k < kNumStates + kNumInputs; ++k) {
     const double h = 1e-6 * std::max(1.0, k < kNumStates ? std::abs(x(k)) : std::abs(u(k - kNumStates)));
-    StateVectord xp = x, xm = x;
-    InputVectord up = u, um = u;
-    if (k < kNumStates) {
-      xp(k) += h;
-      xm(k) -= h;
-    } else {
-      up(k - kNumStates) += h;
-      um(k - kNumStates) -= h;
-    }
-    const StateVectord fd = (longitudinal_derivatives<double>(ac, opt, xp, up) -
-                             longitudinal_derivatives<double>(ac, opt, xm, um)) / (2 * h);
+    const StateVectord fd = test::central_difference(ac, opt, x, u, k, h);
     const Eigen::VectorXd ad = k < kNumStates ? Eigen::VectorXd(j.a.col(k)) : Eigen::VectorXd(j.b.col(k - kNumStates));
     for (int i = 0; i < kNumStates; ++i) {
       EXPECT_NEAR(ad(i), fd(i), 1e-6 * std::max(1.0, std::abs(fd(i)))) << "row " << i << " column " << k;

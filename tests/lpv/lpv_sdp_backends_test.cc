@@ -23,23 +23,17 @@
 #include "aerolpv/lpv/synthesis_problem.h"
 #include "lpv/lpv_reference_systems.h"
 #include "sdp/second_solver_reports.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv::lpv {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A directory of this test's own, removed at the end.
+// A directory of this test's own, removed at the end (also on failure).
 struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string tmpl = (fs::temp_directory_path() / "aerolpv_sdp_backends_XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) != nullptr) path = tmpl;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
-  }
+  aerolpv::testing::TempDir dir{"sdp_backends"};
+  fs::path path = dir.path();
 };
 
 std::pair<int, std::string> run_and_capture(const std::string& cmd) {

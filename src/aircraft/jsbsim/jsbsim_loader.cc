@@ -266,17 +266,25 @@ void Importer::read_propulsion() {
   }
 }
 
-void Importer::collect_channel_outputs() {
-  std::vector<pugi::xml_node> stack;
+/// Every element of the flight controls, systems and autopilots, depth first.
+std::vector<pugi::xml_node> channel_elements(const XmlFile& f) {
+  std::vector<pugi::xml_node> stack, out;
   for (const char* section : {"flight_control", "system", "autopilot"}) {
-    for (const pugi::xml_node s : f_.root().children(section)) stack.push_back(s);
+    for (const pugi::xml_node s : f.root().children(section)) stack.push_back(s);
   }
   while (!stack.empty()) {
     const pugi::xml_node n = stack.back();
     stack.pop_back();
+    out.push_back(n);
     for (const pugi::xml_node c : n.children()) {
       if (c.type() == pugi::node_element) stack.push_back(c);
     }
+  }
+  return out;
+}
+
+void Importer::collect_channel_outputs() {
+  for (const pugi::xml_node n : channel_elements(f_)) {
     const std::string out = output_of(n);
     if (!out.empty()) channel_outputs_.insert(out);
     const std::string name = n.attribute("name").value();
@@ -286,16 +294,7 @@ void Importer::collect_channel_outputs() {
 
 void Importer::read_elevator_range() {
   // The flight-control component that writes fcs/elevator-pos-rad gives its range.
-  std::vector<pugi::xml_node> stack;
-  for (const char* section : {"flight_control", "system", "autopilot"}) {
-    for (const pugi::xml_node s : f_.root().children(section)) stack.push_back(s);
-  }
-  while (!stack.empty()) {
-    const pugi::xml_node n = stack.back();
-    stack.pop_back();
-    for (const pugi::xml_node c : n.children()) {
-      if (c.type() == pugi::node_element) stack.push_back(c);
-    }
+  for (const pugi::xml_node n : channel_elements(f_)) {
     if (output_of(n) != "fcs/elevator-pos-rad") continue;
     pugi::xml_node range = n.child("range");
     if (!range) range = n.child("clipto");

@@ -76,7 +76,9 @@ Command register_simulate(CLI::App& app) {
     file.commit();
     if (args->json) {
       nlohmann::json j = sim_run.summary_json();
-      j["aero"] = args->aircraft.aero;
+      // An imported aircraft's aerodynamics is its file's, not a Hanke build-up.
+      j["aero"] = ac->expression_aero ? std::string("file") : args->aircraft.aero;
+      j["aircraft"] = ac->params.name;
       j["out"] = args->out;
       print_json_line(j);
     } else {

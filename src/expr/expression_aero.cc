@@ -38,6 +38,9 @@ ExpressionAero::ExpressionAero(expr::Graph graph) : graph_(std::move(graph)) {
   for (int i : terms_schedule_) done[static_cast<size_t>(i)] = true;
   const int cd = output_node(AeroOutput::kCd);
   drag_schedule_ = graph_.schedule(std::span<const int>(&cd, 1), done);
+  for (int i : graph_.schedule(std::span<const int>(&cd, 1))) {
+    if (done[static_cast<size_t>(i)]) drag_inputs_schedule_.push_back(i);
+  }
 }
 
 }  // namespace aerolpv

@@ -51,13 +51,24 @@ struct AeroTerms {
   T dcm_dnz;          ///< per g
 };
 
+/// The flight variables of an expression-graph model at `c` (the late ones zero).
+template <class T>
+std::vector<T> expression_variables(const ExpressionAero& m, const AeroCondition<T>& c) {
+  return m.variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
+}
+
+/// One value per node of the model's graph, before evaluation.
+template <class T>
+std::vector<T> expression_workspace(const ExpressionAero& m, const AeroCondition<T>& c) {
+  return std::vector<T>(static_cast<size_t>(m.graph().num_nodes()), make_constant<T>(0.0) * c.mach);
+}
+
 /// The lift and moment terms of an expression-graph model (expression_aero.h).
 template <class T>
 AeroTerms<T> expression_aero_terms(const ExpressionAero& m, const AeroOptions& opt, const AeroCondition<T>& c,
                                    LookupCounter* counter) {
-  const std::vector<T> vars =
-      m.variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
-  std::vector<T> v(static_cast<size_t>(m.graph().num_nodes()), make_constant<T>(0.0) * c.mach);
+  const std::vector<T> vars = expression_variables(m, c);
+  std::vector<T> v = expression_workspace(m, c);
   m.graph().evaluate<T>(vars, v, m.terms_schedule(), expr::EvalOptions{counter, opt.interpolation});
   auto out = [&](AeroOutput o) { return v[static_cast<size_t>(m.output_node(o))]; };
   T cm_static = out(AeroOutput::kCmStatic);
@@ -178,15 +189,14 @@ T drag_after_lift(const Aircraft& ac, const AeroOptions& opt, const AeroConditio
     return drag_coefficient(ac, opt, cl_star, c.mach, c.alpha_rad, c.stabilizer_rad, counter);
   }
   const ExpressionAero& m = *ac.expression_aero;
-  std::vector<T> vars =
-      m.variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
+  std::vector<T> vars = expression_variables(m, c);
   m.set_late(vars, AeroVariable::kAlphaDotRadS, opt.alpha_dot_terms ? alpha_dot_rad_s : T(alpha_dot_rad_s * 0.0));
   m.set_late(vars, AeroVariable::kLoadFactor, load_factor);
   m.set_late(vars, AeroVariable::kLiftCoefficient, cl);
-  std::vector<T> v(static_cast<size_t>(m.graph().num_nodes()), make_constant<T>(0.0) * c.mach);
-  const expr::EvalOptions eo{counter, opt.interpolation};
-  m.graph().evaluate<T>(vars, v, m.terms_schedule(), expr::EvalOptions{nullptr, opt.interpolation});
-  m.graph().evaluate<T>(vars, v, m.drag_schedule(), eo);
+  std::vector<T> v = expression_workspace(m, c);
+  // The nodes the drag shares with the terms were counted by aero_terms.
+  m.graph().evaluate<T>(vars, v, m.drag_inputs_schedule(), expr::EvalOptions{nullptr, opt.interpolation});
+  m.graph().evaluate<T>(vars, v, m.drag_schedule(), expr::EvalOptions{counter, opt.interpolation});
   return v[static_cast<size_t>(m.output_node(AeroOutput::kCd))];
 }
 

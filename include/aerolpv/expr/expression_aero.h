@@ -108,8 +108,11 @@ class ExpressionAero {
     if (i >= 0) v[static_cast<size_t>(i)] = x;
   }
 
-  /// The nodes the terms need, and those the drag needs on top of them.
+  /// The nodes the terms need; of those, the ones the drag reads too; and the
+  /// nodes only the drag needs. The drag is evaluated in a call of its own
+  /// (after the lift loop): drag_inputs_schedule() then drag_schedule().
   const std::vector<int>& terms_schedule() const { return terms_schedule_; }
+  const std::vector<int>& drag_inputs_schedule() const { return drag_inputs_schedule_; }
   const std::vector<int>& drag_schedule() const { return drag_schedule_; }
 
  private:
@@ -117,6 +120,7 @@ class ExpressionAero {
   std::array<int, static_cast<size_t>(AeroOutput::kCount)> outputs_{};
   std::array<int, static_cast<size_t>(AeroVariable::kCount)> variables_{};
   std::vector<int> terms_schedule_;
+  std::vector<int> drag_inputs_schedule_;
   std::vector<int> drag_schedule_;
 };
 

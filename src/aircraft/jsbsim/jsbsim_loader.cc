@@ -138,7 +138,6 @@ class Importer {
   std::vector<std::string> notes_;
   expr::Graph aero_graph_;
   std::set<std::string> channel_outputs_;  // properties the flight controls compute
-  size_t lateral_outputs_ = 0;
 };
 
 void Importer::read_metrics() {
@@ -468,7 +467,6 @@ void Importer::compile_aerodynamics() {
       outputs.emplace_back(fmt::format("lateral_{}", lateral), n);
     }
   }
-  lateral_outputs_ = outputs.size() - 8;
   aero_graph_ = std::move(b_).build(std::move(outputs));
 }
 

@@ -132,9 +132,8 @@ XmlFile::Location XmlFile::location(const pugi::xml_node& node) const {
       if (k == 1) continue;  // y is optional for the longitudinal model
       fail(node, fmt::format("has no <{}>", names[k]));
     }
-    // The coordinate inherits the location's unit.
-    *coords[k] = c.attribute("unit") ? length_m(c, "IN") : convert(*this, c, unit, "length",
-        {{"FT", units::kFtToM}, {"IN", units::kFtToM / 12.0}, {"M", 1.0}, {"CM", 0.01}, {"MM", 0.001}});
+    // The coordinate's own unit, else the location's.
+    *coords[k] = length_m(c, unit);
   }
   return out;
 }

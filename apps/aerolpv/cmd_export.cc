@@ -5,10 +5,13 @@
 // docs/export.md.
 
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/pipeline/trimmed_simulation.h"
 #include "aerolpv/trim/paper_point.h"
+#include "aerolpv/trim/trim.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/io/atomic_file.h"
 #include "aerolpv/io/lpv_export.h"
@@ -16,6 +19,18 @@
 #include "cli_common.h"
 
 namespace aerolpv::cli {
+namespace {
+
+/// The level trim's alpha at (V, h) with the stabilizer at 0 (the Function
+/// Substitution trim point of an aircraft without a stabilizer), or
+/// `fallback` when there is none (the model then says why it cannot build).
+double level_trim_alpha_rad(const Aircraft& ac, const AeroOptions& aero, double speed_m_s, double altitude_m,
+                            double fallback) {
+  const TrimResult t = trim_conventional(ac, aero, speed_m_s, altitude_m, 0.0, FixedEffector::kStabilizer, 0.0);
+  return t.converged ? t.state.alpha_rad : fallback;
+}
+
+}  // namespace
 
 Command register_export(CLI::App& app) {
   struct Args {
@@ -23,10 +38,8 @@ Command register_export(CLI::App& app) {
     std::string model = "jacobian-grid";
     std::string format;
     std::string out;
-    double trim_alpha_deg = PaperPoint::kAlphaDeg, trim_speed_m_s = PaperPoint::kSpeed_m_s,
-           trim_altitude_m = PaperPoint::kAltitude_m;
-    double gamma = 0.1;
     bool json = false;
+    std::unique_ptr<ModelFlags> model_flags;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -36,24 +49,23 @@ Command register_export(CLI::App& app) {
       ->check(CLI::IsMember({"jacobian-grid", "state", "function"}))->capture_default_str();
   sub->add_option("--format", args->format, "mat, mat73, json or csv (default: from the file extension)");
   sub->add_option("--out", args->out, "File to write (atomically)")->required();
-  sub->add_option("--trim-alpha", args->trim_alpha_deg, "Function Substitution trim point alpha, deg")
-      ->capture_default_str();
-  sub->add_option("--trim-speed", args->trim_speed_m_s, "... speed, m/s")->capture_default_str();
-  sub->add_option("--trim-altitude", args->trim_altitude_m, "... altitude, m")->capture_default_str();
-  add_fs_gamma_flag(sub, &args->gamma);
   sub->add_flag("--json", args->json, "Print a one-line JSON summary");
-  auto run = [args]() {
+  // The model's options (trim point, Function Substitution Gamma and LP,
+  // both grids) from the factory's schema, as in simulate and compare. The
+  // grid of `state` is the jacobian-grid axes.
+  args->model_flags = std::make_unique<ModelFlags>(sub);
+  CLI::Option* trim_alpha = sub->get_option("--trim-alpha");
+  auto run = [args, trim_alpha]() {
     const LpvExportFormat format = args->format.empty() ? lpv_export_format_for_path(args->out)
                                                         : parse_lpv_export_format(args->format);
     check_writable(args->out);
     const auto ac = args->aircraft.load();
-    ModelFactoryOptions mf;
-    mf.trim_alpha_rad = args->trim_alpha_deg * units::kDegToRad;
-    mf.trim_speed_m_s = args->trim_speed_m_s;
-    mf.trim_altitude_m = args->trim_altitude_m;
-    mf.gamma = args->gamma;
-    const LpvExportSummary s =
-        export_model(args->model, ac, args->aircraft.aero_options(), mf, format, args->out);
+    const AeroOptions aero = args->aircraft.aero_options();
+    ModelFactoryOptions mf = args->model_flags->options_at(FlightPoint{});
+    if (!ac->effectors.stabilizer && trim_alpha->count() == 0) {
+      mf.trim_alpha_rad = level_trim_alpha_rad(*ac, aero, mf.trim_speed_m_s, mf.trim_altitude_m, mf.trim_alpha_rad);
+    }
+    const LpvExportSummary s = export_model(args->model, ac, aero, mf, format, args->out);
     if (args->json) {
       print_json_line(s.to_json());
     } else {

@@ -23,7 +23,7 @@ void TrimPointOptions::add_to(CLI::App* app, const std::string& command) {
   }
   mode_ = app->add_option("--mode", mode, modes_help + "\n(an aircraft without a stabilizer: conventional)")
               ->capture_default_str();
-  alpha_ = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper mode)");
+  alpha_ = app->add_option("--alpha", alpha_deg, "Angle of attack, deg (paper and at-alpha modes)");
   speed_ = app->add_option("--speed", speed_m_s, "True airspeed, m/s (or --mach)");
   mach_ = app->add_option("--mach", mach, "Mach number, ISA speed of sound at --altitude (instead of --speed)");
   app->add_option("--altitude", altitude_m, "Altitude, m")->required();
@@ -42,8 +42,8 @@ TrimRequest TrimPointOptions::to_request(const Aircraft& aircraft) const {
   TrimRequest req;
   const bool no_stabilizer = !aircraft.effectors.stabilizer;
   req.mode = no_stabilizer && mode_->count() == 0 ? TrimMode::kConventional : parse_trim_mode(mode);
-  if (req.mode == TrimMode::kPaper && alpha_->count() == 0) {
-    throw InputError(fmt::format("{} --mode paper needs --alpha (deg)", command_));
+  if ((req.mode == TrimMode::kPaper || req.mode == TrimMode::kAtAlpha) && alpha_->count() == 0) {
+    throw InputError(fmt::format("{} --mode {} needs --alpha (deg)", command_, to_string(req.mode)));
   }
   const bool has_speed = speed_->count() > 0, has_mach = mach_->count() > 0;
   if (has_speed == has_mach) {
@@ -63,7 +63,8 @@ TrimRequest TrimPointOptions::to_request(const Aircraft& aircraft) const {
   req.gamma_rad = gamma_deg * kDegToRad;
   req.load_factor = load_factor;
   if (rate_->count() > 0) req.pitch_rate_rad_s = pitch_rate_deg_s * kDegToRad;
-  req.fixed = no_stabilizer && fixed_->count() == 0 ? FixedEffector::kStabilizer : parse_fixed_effector(fixed);
+  const bool holds_stabilizer = no_stabilizer || req.mode == TrimMode::kAtAlpha;
+  req.fixed = holds_stabilizer && fixed_->count() == 0 ? FixedEffector::kStabilizer : parse_fixed_effector(fixed);
   req.fixed_value_rad = fixed_deg * kDegToRad;
   return req;
 }

@@ -35,10 +35,10 @@ TrimRequest make_request(const std::string& mode, std::optional<double> alpha_de
   TrimRequest req;
   req.mode = parse_trim_mode(mode);
   if (req.mode == TrimMode::kPullUp) {
-    throw InputError(fmt::format("mode '{}' is not allowed here (allowed: paper, conventional, climb)", mode));
+    throw InputError(fmt::format("mode '{}' is not allowed here (allowed: paper, conventional, climb, at-alpha)", mode));
   }
-  if (req.mode == TrimMode::kPaper) {
-    if (!alpha_deg) throw InputError("trim mode 'paper' needs alpha_deg");
+  if (req.mode == TrimMode::kPaper || req.mode == TrimMode::kAtAlpha) {
+    if (!alpha_deg) throw InputError(fmt::format("trim mode '{}' needs alpha_deg", mode));
     req.alpha_rad = finite("alpha_deg", *alpha_deg) * kDegToRad;
   }
   if (speed_m_s.has_value() == mach.has_value()) {

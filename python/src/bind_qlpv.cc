@@ -20,6 +20,7 @@
 #include "aerolpv/qlpv/qlpv_form_model.h"
 #include "aerolpv/qlpv/state_transformation_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"
+#include "aerolpv/trim/trim.h"
 #include "bind_grid.h"
 #include "bind_options.h"
 #include "bind_sim.h"
@@ -530,14 +531,21 @@ void bind_qlpv(py::module_& m) {
       "The State Transformation quasi-LPV model (builder 2); options as jacobian_model.");
   m.def(
       "function_substitution_model",
-      [](const AircraftHandle& a, py::handle aero, double trim_alpha_deg, double trim_speed_m_s,
+      [](const AircraftHandle& a, py::handle aero, std::optional<double> trim_alpha_deg, double trim_speed_m_s,
          double trim_altitude_m, double gamma, const std::string& method, double lambda_, py::handle alpha_deg,
          py::handle speed_m_s, py::handle altitude_m, bool insert_trim_point, py::handle scales,
          double degenerate_tol, bool normalize) -> ModelPtr {
         FunctionSubstitutionOptions o;
-        o.trim_alpha_rad = finite("trim_alpha_deg", trim_alpha_deg) * kDegToRad;
         o.trim_speed_m_s = trim_speed_m_s;
         o.trim_altitude_m = trim_altitude_m;
+        if (trim_alpha_deg) {
+          o.trim_alpha_rad = finite("trim_alpha_deg", *trim_alpha_deg) * kDegToRad;
+        } else if (!a.get().effectors.stabilizer) {
+          // No stabilizer: the level trim at (V, h) is the equilibrium.
+          const TrimResult level = trim_conventional(a.get(), to_aero(aero), trim_speed_m_s, trim_altitude_m, 0.0,
+                                                     FixedEffector::kStabilizer, 0.0);
+          if (level.converged) o.trim_alpha_rad = level.state.alpha_rad;
+        }
         FunctionDecompositionOptions& d = o.decomposition;
         d.gamma = gamma;
         d.method = parse_decomposition_method(method);
@@ -554,13 +562,15 @@ void bind_qlpv(py::module_& m) {
         py::gil_scoped_release release;
         return std::make_shared<FunctionSubstitutionModel>(a.ptr, opt, o);
       },
-      py::arg("aircraft"), py::arg("aero") = "reduced", py::arg("trim_alpha_deg") = PaperPoint::kAlphaDeg,
+      py::arg("aircraft"), py::arg("aero") = "reduced", py::arg("trim_alpha_deg") = py::none(),
       py::arg("trim_speed_m_s") = PaperPoint::kSpeed_m_s, py::arg("trim_altitude_m") = PaperPoint::kAltitude_m, py::arg("gamma") = 0.1,
       py::arg("method") = "per-point", py::arg("lambda_") = 1e-3, py::arg("alpha_deg") = py::none(),
       py::arg("speed_m_s") = py::none(), py::arg("altitude_m") = py::none(),
       py::arg("insert_trim_point") = true, py::arg("scales") = py::none(), py::arg("degenerate_tol") = 1e-12,
       py::arg("normalize") = true,
       "The Function Substitution quasi-LPV model (builder 3): trims at the trim point (deg,\n"
+      "trim_alpha_deg None: 2.29, or for an aircraft without a stabilizer the level trim's\n"
+      "alpha at trim_speed_m_s and trim_altitude_m;\n"
       "m/s, m), decomposes F over the grid alpha_deg x speed_m_s x altitude_m (defaults:\n"
       "alpha -5:2.5:20 deg, V 120:20:300 m/s, h 3000:1000:12000 m, with the trim point\n"
       "inserted) by LPs with band gamma; method 'per-point' (the paper) or 'global' (one\n"

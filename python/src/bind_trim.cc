@@ -251,8 +251,8 @@ void bind_trim(py::module_& m) {
          py::handle aero, std::optional<TrimOptions> options) {
         TrimRequest req;
         req.mode = parse_trim_mode(mode);
-        if (req.mode == TrimMode::kPaper) {
-          if (!alpha_deg) throw InputError("trim mode 'paper' needs alpha_deg");
+        if (req.mode == TrimMode::kPaper || req.mode == TrimMode::kAtAlpha) {
+          if (!alpha_deg) throw InputError(fmt::format("trim mode '{}' needs alpha_deg", mode));
           req.alpha_rad = finite("alpha_deg", *alpha_deg) * kDegToRad;
         }
         req.speed_m_s = speed_m_s;

@@ -303,7 +303,7 @@ StabilityDerivatives stability_derivatives_at_trim(const Aircraft& ac, const Aer
   if (request.mode == TrimMode::kPullUp) {
     throw InputError(
         "stability_derivatives_at_trim: mode pull-up has q != 0; the derivatives are defined about straight "
-        "flight (allowed modes: paper, conventional, climb)");
+        "flight (allowed modes: paper, conventional, climb, at-alpha)");
   }
   const TrimResult t = trim(ac, aero, request, options);
   StabilityDerivatives out = stability_derivatives(ac, aero, t.state.to_vector(), t.controls.to_vector());

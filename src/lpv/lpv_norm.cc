@@ -26,6 +26,58 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string_view to_string(LpvNormStatus status) { return enum_name(status); }
 
+Eigen::VectorXd balance_states(const GriddedLpvSystem& system) {
+  const int n = system.num_states();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b_rows = Eigen::VectorXd::Zero(n), c_cols = Eigen::VectorXd::Zero(n);
+  int active = 0;
+  for (int k = 0; k < system.num_nodes(); ++k) {
+    if (!system.active(k)) continue;
+    const lti::StateSpace& s = system.node(k);
+    a += s.A.cwiseAbs();
+    b_rows += s.B.cwiseAbs().rowwise().sum();
+    c_cols += s.C.cwiseAbs().colwise().sum().transpose();
+    ++active;
+  }
+  Eigen::VectorXd t = Eigen::VectorXd::Ones(n);
+  if (active == 0 || !a.allFinite() || !b_rows.allFinite() || !c_cols.allFinite()) return t;
+  a.diagonal().setZero();
+  // Osborne: scale state i by 2^k so that its row norm (A row, B row) and
+  // column norm (A column, C column) of T^-1 M T come closest; powers of two
+  // keep the scaling exact.
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      // Row i of T^-1 M T is divided by t_i, column i multiplied by it.
+      double row = b_rows(i) / t(i), col = c_cols(i) * t(i);
+      for (int j = 0; j < n; ++j) {
+        row += a(i, j) * t(j) / t(i);
+        col += a(j, i) * t(i) / t(j);
+      }
+      if (!(row > 0.0) || !(col > 0.0)) continue;
+      // Multiplying t_i by 2^e divides the row by 2^e and multiplies the column.
+      const int e = static_cast<int>(std::lround(0.5 * std::log2(row / col)));
+      if (e != 0 && std::abs(e) < 60) {
+        t(i) = std::ldexp(t(i), e);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return t;
+}
+
+GriddedLpvSystem scale_states(const GriddedLpvSystem& system, const Eigen::VectorXd& t) {
+  std::vector<lti::StateSpace> nodes = system.nodes();
+  const Eigen::VectorXd inv = t.cwiseInverse();
+  for (lti::StateSpace& s : nodes) {
+    s.A = inv.asDiagonal() * s.A * t.asDiagonal();
+    s.B = inv.asDiagonal() * s.B;
+    s.C = s.C * t.asDiagonal();
+  }
+  return GriddedLpvSystem(system.parameters(), std::move(nodes), system.mask());
+}
+
 std::vector<NodeAnalysis> analyse_nodes(const GriddedLpvSystem& system) {
   std::vector<NodeAnalysis> out;
   for (int k = 0; k < system.num_nodes(); ++k) {
@@ -35,13 +87,18 @@ std::vector<NodeAnalysis> analyse_nodes(const GriddedLpvSystem& system) {
   return out;
 }
 
-LpvNormResult lpv_norm(const GriddedLpvSystem& system, const LpvNormOptions& options) {
+LpvNormResult lpv_norm(const GriddedLpvSystem& original, const LpvNormOptions& options) {
   using internal::BasisMatrixVariable;
   validate_options(options, "LPV norm options");
+  const Eigen::VectorXd scaling =
+      options.balance_states ? balance_states(original) : Eigen::VectorXd::Ones(original.num_states());
+  const bool scaled = (scaling.array() != 1.0).any();
+  const GriddedLpvSystem scaled_system = scaled ? scale_states(original, scaling) : GriddedLpvSystem();
+  const GriddedLpvSystem& system = scaled ? scaled_system : original;
   LpvNormResult r;
   r.rate_bounded = !options.basis.empty();
   const auto t0 = Clock::now();
-  r.nodes = analyse_nodes(system);
+  r.nodes = analyse_nodes(original);  // invariant under the scaling
   r.lower_bound = 0.0;
   for (const auto& na : r.nodes) {
     if (na.hinf.norm >= r.lower_bound) {
@@ -107,6 +164,10 @@ LpvNormResult lpv_norm(const GriddedLpvSystem& system, const LpvNormOptions& opt
   }
   r.solver_gamma = r.sdp.x(gamma);
   r.lyapunov = P.coefficient_values(r.sdp.x);
+  if (scaled) {  // back to x: P = T^-1 P_s T^-1
+    const Eigen::VectorXd inv = scaling.cwiseInverse();
+    for (Eigen::MatrixXd& Pk : r.lyapunov) Pk = inv.asDiagonal() * Pk * inv.asDiagonal();
+  }
 
   // Certification: P fixed, every LMI by its eigenvalues at gamma, raising
   // gamma in small relative steps if the solver's value fails by its tolerance.

@@ -87,8 +87,16 @@ TrimmedSimulation run_trimmed_simulation(std::shared_ptr<const Aircraft> aircraf
   options.Validate();
   TrimmedSimulation run;
   run.trim = trim_start(*aircraft, aero, options.start, options.unacceptable_start);
+  // The models' trim point defaults to the start (factory_options_at); an
+  // aircraft without a stabilizer starts from the level trim at (V, h), so
+  // the default trim point is that trim's alpha.
+  ModelFactoryOptions factory = options.factory;
+  if (!aircraft->effectors.stabilizer && factory.trim_alpha_rad == options.start.alpha_rad &&
+      factory.trim_speed_m_s == options.start.speed_m_s && factory.trim_altitude_m == options.start.altitude_m) {
+    factory.trim_alpha_rad = run.trim.state.alpha_rad;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::unique_ptr<DynamicModel> model = make_model(options.model, aircraft, aero, options.factory);
+  const std::unique_ptr<DynamicModel> model = make_model(options.model, aircraft, aero, factory);
   run.build_time_s = seconds_since(t0);
   run.model_name = model->name();
   run.result = simulate(*model, run.trim.state.to_vector(), run.trim.controls.to_vector(), signals, options.sim,

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "aerolpv/qlpv/function_substitution_model.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "aerolpv/core/error.h"
@@ -11,6 +13,11 @@
 #include "qlpv_internal.h"
 
 namespace aerolpv {
+namespace {
+/// |q| below which an at-alpha trim counts as level flight, rad/s (the trim
+/// tolerance gives ~1e-12).
+constexpr double kLevelPitchRateTolerance_rad_s = 1e-8;
+}  // namespace
 namespace {
 
 using S = StateIndex;
@@ -31,8 +38,23 @@ FunctionSubstitutionModel::FunctionSubstitutionModel(std::shared_ptr<const Aircr
     : aircraft_(std::move(aircraft)), aero_(aero), options_(std::move(options)) {
   if (!aircraft_) throw InputError("FunctionSubstitutionModel: the aircraft is null");
   options_.Validate();
-  trim_ = trim_level_flight(*aircraft_, aero_, options_.trim_alpha_rad, options_.trim_speed_m_s,
-                            options_.trim_altitude_m, options_.trim);
+  trim_ = trim_scheduling_point(*aircraft_, aero_, options_.trim_alpha_rad, options_.trim_speed_m_s,
+                                options_.trim_altitude_m, options_.trim);
+  if (trim_.converged && std::abs(trim_.state.q_rad_s) > kLevelPitchRateTolerance_rad_s) {
+    // Without a stabilizer the trim at (alpha, V, h) pulls up or pushes over;
+    // the model is built about an equilibrium, the level trim at (V, h).
+    const TrimResult level = trim_conventional(*aircraft_, aero_, options_.trim_speed_m_s, options_.trim_altitude_m,
+                                               0.0, FixedEffector::kStabilizer, 0.0, options_.trim);
+    const std::string hint = level.converged ? fmt::format("; the level trim at this V and h has alpha {:.6f} deg",
+                                                           level.state.alpha_rad * units::kRadToDeg)
+                                             : std::string("; there is no level trim at this V and h");
+    throw InputError(fmt::format(
+        "function substitution: the trim point (alpha {:.3f} deg, V {} m/s, h {} m) is not an equilibrium: {} "
+        "has no stabilizer and trims there only in a pull-up or push-over (n = {:.4f} g), but the model needs "
+        "level flight{}",
+        options_.trim_alpha_rad * units::kRadToDeg, options_.trim_speed_m_s, options_.trim_altitude_m,
+        aircraft_->params.name, trim_.load_factor, hint));
+  }
   if (!trim_.acceptable) {
     throw InputError(fmt::format(
         "function substitution: the trim point (alpha {:.3f} deg, V {} m/s, h {} m) does not trim acceptably: {}",

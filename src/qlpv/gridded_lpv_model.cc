@@ -115,7 +115,7 @@ GriddedLpvModel build_gridded_lpv_model(const Aircraft& ac, const AeroOptions& a
       for (size_t i = 0; i < g.alpha_rad.size(); ++i) {
         TrimOptions to = options.trim;
         if (warm) to.initial_guess = warm;
-        const TrimResult tr = trim_level_flight(ac, aero, g.alpha_rad[i], g.speed_m_s[j], g.altitude_m[k], to);
+        const TrimResult tr = trim_scheduling_point(ac, aero, g.alpha_rad[i], g.speed_m_s[j], g.altitude_m[k], to);
         if (tr.converged) warm = tr.controls;
         const size_t p = g.index(i, j, k);
         g.x_eq[p] = tr.state.to_vector();

@@ -22,7 +22,7 @@ JacobianModel::Linearization JacobianModel::linearization_at(const Eigen::Vector
   bool clamped = false;
   const Eigen::Vector3d zc = clamp_to_data_range(*aircraft_, z, clamped);
   out.outside_data_range = clamped;
-  out.trim = trim_level_flight(*aircraft_, aero_, zc(0), zc(1), zc(2), trim_options);
+  out.trim = trim_scheduling_point(*aircraft_, aero_, zc(0), zc(1), zc(2), trim_options);
   if (warm) warm_start_.remember(out.trim.converged, out.trim.controls);
   out.x_eq = out.trim.state.to_vector();
   out.u_eq = out.trim.controls.to_vector();

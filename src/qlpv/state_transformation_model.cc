@@ -59,9 +59,10 @@ void StateTransformationModel::derivatives(double t_s, const StateVectord& x, co
   const StateTransformationMatrices m = matrices_at(z);
   const Eigen::Vector2d eta_w = qlpv_internal::non_scheduling_of(x) - m.trim.w_eq;
   const Eigen::Vector3d eta_u = u - m.trim.u_eq;
-  // Eq. (7).
+  // Eq. (7), with the family's own w' (theta' = q_eq of the pull-up trim of an
+  // aircraft without a stabilizer; zero for a level trim).
   const Eigen::Vector3d z_dot = m.a12 * eta_w + m.b1 * eta_u;
-  const Eigen::Vector2d eta_w_dot = m.a22_transformed() * eta_w + m.b2_transformed() * eta_u;
+  const Eigen::Vector2d eta_w_dot = m.trim.w_dot_eq + (m.a22_transformed() * eta_w + m.b2_transformed() * eta_u);
   // Back to the interface coordinates: w' = eta_w' + (dw_eq/dz) z'.
   const Eigen::Vector2d w_dot = eta_w_dot + m.trim.dw_dz * z_dot;
   xdot(S::kAlpha) = z_dot(Z::kAlpha);

@@ -3,6 +3,7 @@
 
 #include "aerolpv/model/display_units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -141,7 +142,8 @@ void TrimOptions::Validate() const {
 
 std::string TrimLimitViolation::describe() const {
   const bool above = value > bound;
-  const std::string what = limit.substr(0, limit.find('_'));
+  std::string what = limit.substr(0, limit.rfind('_'));  // "load_factor_max" -> "load factor"
+  for (char& c : what) c = c == '_' ? ' ' : c;
   std::string kind = above ? "maximum" : "minimum";
   if (limit == "thrust_idle") kind = "idle";
   const int digits = unit == "N" ? 0 : 2;
@@ -234,6 +236,63 @@ TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double
   const SolveOutcome o = trim_internal::solve_warm_then_cold(ac, aero, prob, warm ? &*warm : nullptr,
                                                              make_cold, options);
   return trim_internal::finish_result(ac, aero, prob, o, TrimMode::kPaper);
+}
+
+TrimResult trim_at_alpha(const Aircraft& ac, const AeroOptions& aero, double alpha_rad, double speed_m_s,
+                         double altitude_m, double stabilizer_rad, const TrimOptions& options) {
+  options.Validate();
+  validate_flight_point(ac, alpha_rad, speed_m_s, altitude_m);
+  require_effector_value(ac, FixedEffector::kStabilizer, stabilizer_rad);
+  TrimProblem prob;
+  prob.speed_m_s = speed_m_s;
+  prob.altitude_m = altitude_m;
+  prob.alpha_rad = alpha_rad;
+  prob.q_free = true;
+  prob.fixed = FixedEffector::kStabilizer;
+  prob.fixed_value_rad = stabilizer_rad;
+  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
+
+  std::optional<Eigen::Vector3d> warm;
+  if (options.initial_guess) warm = trim_internal::unknowns_of(prob, alpha_rad, *options.initial_guess);
+  auto make_cold = [&] {
+    // q from the lift the tables give at alpha (n = L / W = 1 + q V / g), the
+    // thrust from the drag polar at level flight.
+    const PhysicsEstimate est = trim_internal::physics_estimate(ac, speed_m_s, altitude_m, 0.0, 1.0);
+    const double t0 = std::isfinite(est.thrust_scaled) ? est.thrust_scaled : 0.06;
+    const double n = trim_internal::load_factor_estimate(ac, alpha_rad, speed_m_s, altitude_m);
+    const double q0 = std::isfinite(n) ? pull_up_pitch_rate(std::clamp(n, kMinLoadFactor, kMaxLoadFactor), speed_m_s, 0.0)
+                                       : 0.0;
+    const double deg = kDegToRad;
+    GuessList guesses;
+    for (const Eigen::Vector3d& g :
+         {Eigen::Vector3d(0, q0, t0), Eigen::Vector3d(-3 * deg, q0, t0), Eigen::Vector3d(3 * deg, q0, t0),
+          Eigen::Vector3d(-6 * deg, q0, 2 * t0), Eigen::Vector3d(0, 0, t0), Eigen::Vector3d(-10 * deg, q0, t0),
+          Eigen::Vector3d(5 * deg, 0, 0.06), Eigen::Vector3d(-15 * deg, 2 * q0, 2 * t0)}) {
+      guesses.push(g);
+    }
+    return guesses;
+  };
+  const SolveOutcome o = trim_internal::solve_warm_then_cold(ac, aero, prob, warm ? &*warm : nullptr,
+                                                             make_cold, options);
+  TrimResult r = trim_internal::finish_result(ac, aero, prob, o, TrimMode::kAtAlpha);
+  r.fixed_effector = FixedEffector::kStabilizer;
+  if (r.load_factor > kMaxLoadFactor) {
+    r.violations.push_back({"load_factor_max", r.load_factor, kMaxLoadFactor, r.load_factor - kMaxLoadFactor, "g"});
+  }
+  if (r.load_factor < kMinLoadFactor) {
+    r.violations.push_back({"load_factor_min", r.load_factor, kMinLoadFactor, kMinLoadFactor - r.load_factor, "g"});
+  }
+  if (r.acceptable && !r.violations.empty()) {
+    r.acceptable = false;
+    r.message = fmt::format("converged outside the limits ({} violated)", r.violations.size());
+  }
+  return r;
+}
+
+TrimResult trim_scheduling_point(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
+                                 double speed_m_s, double altitude_m, const TrimOptions& options) {
+  if (ac.effectors.stabilizer) return trim_level_flight(ac, aero, alpha_rad, speed_m_s, altitude_m, options);
+  return trim_at_alpha(ac, aero, alpha_rad, speed_m_s, altitude_m, 0.0, options);
 }
 
 TrimResult trim_conventional(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,

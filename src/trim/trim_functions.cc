@@ -27,8 +27,10 @@ void trim_function(const Aircraft& ac, const AeroOptions& aero, const Eigen::Vec
                    const TrimOptions& options, TrimFunctionValue& out) {
   using Ad6 = AutoDiffN<6>;
   using Ad3 = AutoDiffN<3>;
-  out.trim = trim_level_flight(ac, aero, z(SchedulingIndex::kAlpha), z(SchedulingIndex::kSpeed),
-                               z(SchedulingIndex::kAltitude), options);
+  out.trim = trim_scheduling_point(ac, aero, z(SchedulingIndex::kAlpha), z(SchedulingIndex::kSpeed),
+                                   z(SchedulingIndex::kAltitude), options);
+  // Without a stabilizer the family's pitch rate is the second unknown.
+  const bool q_free = out.trim.mode == TrimMode::kAtAlpha;
 
   // w_eq and its derivative from the definitions, by AD.
   Eigen::Matrix<Ad3, 3, 1> za;
@@ -39,6 +41,10 @@ void trim_function(const Aircraft& ac, const AeroOptions& aero, const Eigen::Vec
     out.dw_dz.row(i) = wa(i).derivatives().transpose();
   }
   out.u_eq = out.trim.controls.to_vector();
+  const double q_eq = q_free ? out.trim.state.q_rad_s : 0.0;
+  if (q_free) out.w_eq(NonSchedulingIndex::kPitchRate) += q_eq;
+  out.w_dot_eq.setZero();
+  out.w_dot_eq(NonSchedulingIndex::kPitch) = q_eq;  // theta' = q
 
   // Implicit-function theorem on r(u, z) = [V', alpha', q'] = 0: one AD pass
   // with u (thrust scaled to order one) in directions 0-2 and z in 3-5.
@@ -54,7 +60,12 @@ void trim_function(const Aircraft& ac, const AeroOptions& aero, const Eigen::Vec
   x(StateIndex::kAltitude) = zz(SchedulingIndex::kAltitude);
   InputVector<Ad6> u;
   u(InputIndex::kElevator) = make_variable<Ad6>(out.u_eq(InputIndex::kElevator), 6, 0);
-  u(InputIndex::kStabilizer) = make_variable<Ad6>(out.u_eq(InputIndex::kStabilizer), 6, 1);
+  if (q_free) {
+    x(StateIndex::kPitchRate) += make_variable<Ad6>(q_eq, 6, 1);
+    u(InputIndex::kStabilizer) = Ad6(out.u_eq(InputIndex::kStabilizer));
+  } else {
+    u(InputIndex::kStabilizer) = make_variable<Ad6>(out.u_eq(InputIndex::kStabilizer), 6, 1);
+  }
   u(InputIndex::kThrust) = make_variable<Ad6>(out.u_eq(InputIndex::kThrust) / ts, 6, 2) * ts;
   const StateVector<Ad6> f = longitudinal_derivatives<Ad6>(ac, aero, x, u);
   const int rows[3] = {StateIndex::kSpeed, StateIndex::kAlpha, StateIndex::kPitchRate};
@@ -68,6 +79,11 @@ void trim_function(const Aircraft& ac, const AeroOptions& aero, const Eigen::Vec
   if (out.derivatives_valid) {
     out.du_dz = -lu.solve(dr_dz);
     out.du_dz.row(InputIndex::kThrust) *= ts;
+    if (q_free) {
+      // q_eq(z) is the second unknown; the stabilizer is held.
+      out.dw_dz.row(NonSchedulingIndex::kPitchRate) += out.du_dz.row(InputIndex::kStabilizer);
+      out.du_dz.row(InputIndex::kStabilizer).setZero();
+    }
     out.derivatives_valid = out.du_dz.allFinite();
   }
   if (!out.derivatives_valid) out.du_dz.setZero();

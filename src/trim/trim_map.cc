@@ -196,7 +196,7 @@ TrimMapResult compute_trim_map(const Aircraft& ac, const AeroOptions& aero, cons
         continue;
       }
       try {
-        const TrimResult r = trim_level_flight(ac, aero, p.alpha_rad, speed, h, topt);
+        const TrimResult r = trim_scheduling_point(ac, aero, p.alpha_rad, speed, h, topt);
         p.converged = r.converged;
         p.acceptable = r.acceptable;
         p.reason = primary_reason(ac, r);

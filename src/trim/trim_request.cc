@@ -8,8 +8,8 @@
 
 namespace aerolpv {
 
-const std::array<TrimModeInfo, 4>& trim_mode_infos() {
-  static const std::array<TrimModeInfo, 4> infos = {{
+const std::array<TrimModeInfo, 5>& trim_mode_infos() {
+  static const std::array<TrimModeInfo, 5> infos = {{
       {TrimMode::kPaper, "paper",
        "straight and level flight at a given angle of attack (Marcos & Balas, Section 6)",
        "alpha, speed, altitude", "elevator, stabilizer, thrust (q = 0, theta = alpha)"},
@@ -25,6 +25,11 @@ const std::array<TrimModeInfo, 4>& trim_mode_infos() {
        "bottom of a pull-up (n > cos gamma) or top of a push-over (n < cos gamma): steady pitch rate",
        "speed, altitude, gamma, load factor n or pitch rate q, fixed effector and its value",
        "alpha, the other effector, thrust (q = g (n - cos gamma) / V, q' = 0, alpha' = 0)"},
+      {TrimMode::kAtAlpha, "at-alpha",
+       "pull-up, level flight or push-over at a given angle of attack, speed and altitude, stabilizer fixed "
+       "(the scheduling trim of an aircraft without a stabilizer)",
+       "alpha, speed, altitude, the stabilizer value (0 without one)",
+       "elevator, pitch rate q, thrust (gamma = 0, theta = alpha; reports n = 1 + q V / g)"},
   }};
   return infos;
 }
@@ -51,6 +56,15 @@ TrimResult trim(const Aircraft& ac, const AeroOptions& aero, const TrimRequest& 
     case TrimMode::kClimb:
       return trim_climb(ac, aero, r.speed_m_s, r.altitude_m, r.gamma_rad, r.fixed,
                         r.fixed_value_rad, options);
+    case TrimMode::kAtAlpha:
+      // The stabilizer is held (at the fixed value, or 0 when the request
+      // names the elevator with the value 0: the defaults); the elevator trims.
+      if (r.fixed == FixedEffector::kElevator && r.fixed_value_rad != 0.0) {
+        throw InputError("the at-alpha trim holds the stabilizer and the elevator trims: give the fixed effector "
+                         "'stabilizer' and its value");
+      }
+      return trim_at_alpha(ac, aero, r.alpha_rad, r.speed_m_s, r.altitude_m,
+                           r.fixed == FixedEffector::kStabilizer ? r.fixed_value_rad : 0.0, options);
     case TrimMode::kPullUp: {
       double n = r.load_factor;
       if (r.pitch_rate_rad_s) {

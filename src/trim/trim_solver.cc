@@ -45,6 +45,12 @@ Evaluation evaluate(const Aircraft& ac, const AeroOptions& aero, const TrimProbl
     const int free = prob.fixed == FixedEffector::kElevator ? InputIndex::kStabilizer : InputIndex::kElevator;
     u(fixed) = Ad3(prob.fixed_value_rad);
     u(free) = p1;
+  } else if (prob.q_free) {
+    x(StateIndex::kAlpha) = Ad3(prob.alpha_rad);
+    x(StateIndex::kPitch) = Ad3(prob.alpha_rad + prob.gamma_rad);
+    x(StateIndex::kPitchRate) = p1;
+    u(InputIndex::kElevator) = p0;
+    u(InputIndex::kStabilizer) = Ad3(prob.fixed_value_rad);
   } else {
     x(StateIndex::kAlpha) = Ad3(prob.alpha_rad);
     x(StateIndex::kPitch) = Ad3(prob.alpha_rad + prob.gamma_rad);
@@ -148,6 +154,12 @@ void state_and_input(const TrimProblem& prob, const Eigen::Vector3d& p, StateVec
     const bool elevator_fixed = prob.fixed == FixedEffector::kElevator;
     u(InputIndex::kElevator) = elevator_fixed ? prob.fixed_value_rad : p(1);
     u(InputIndex::kStabilizer) = elevator_fixed ? p(1) : prob.fixed_value_rad;
+  } else if (prob.q_free) {
+    x(StateIndex::kAlpha) = prob.alpha_rad;
+    x(StateIndex::kPitch) = prob.alpha_rad + prob.gamma_rad;
+    x(StateIndex::kPitchRate) = p(1);
+    u(InputIndex::kElevator) = p(0);
+    u(InputIndex::kStabilizer) = prob.fixed_value_rad;
   } else {
     x(StateIndex::kAlpha) = prob.alpha_rad;
     x(StateIndex::kPitch) = prob.alpha_rad + prob.gamma_rad;
@@ -158,6 +170,7 @@ void state_and_input(const TrimProblem& prob, const Eigen::Vector3d& p, StateVec
 
 Eigen::Vector3d unknowns_of(const TrimProblem& prob, double alpha_rad, const Input& u) {
   const double t = u.thrust_n / prob.thrust_scale_n;
+  if (prob.q_free) return {u.elevator_rad, prob.pitch_rate_rad_s, t};
   if (!prob.alpha_free) return {u.elevator_rad, u.stabilizer_rad, t};
   const double free = prob.fixed == FixedEffector::kElevator ? u.stabilizer_rad : u.elevator_rad;
   return {alpha_rad, free, t};
@@ -225,6 +238,18 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   return {alpha, thrust_total / weight};
 }
 
+double load_factor_estimate(const Aircraft& ac, double alpha_rad, double speed_m_s, double altitude_m) {
+  const AtmosphereState<double> atm = isa(altitude_m);
+  const double qs = 0.5 * atm.density_kg_m3 * speed_m_s * speed_m_s * ac.params.wing_area_m2;
+  const double mach = speed_m_s / atm.speed_of_sound_m_s;
+  const double cl = ac.expression_aero
+                        ? aero_terms(ac, AeroOptions{}, AeroCondition<double>{alpha_rad, 0.0, speed_m_s, altitude_m,
+                                                                               mach, 0.0, 0.0})
+                              .cl_static
+                        : ac.tables.cl_basic(alpha_rad * kRadToDeg + ac.params.alpha_w_offset_rad * kRadToDeg, mach);
+  return cl * qs / (ac.params.mass_kg * units::kStandardGravity);
+}
+
 TrimResult finish_result(const Aircraft& ac, const AeroOptions& aero, const TrimProblem& prob,
                          const SolveOutcome& o, TrimMode mode, bool with_message) {
   TrimResult result;
@@ -241,7 +266,8 @@ TrimResult finish_result(const Aircraft& ac, const AeroOptions& aero, const Trim
   result.converged = o.converged;
   result.gamma_rad = prob.gamma_rad;
   result.climb_rate_m_s = prob.speed_m_s * std::sin(prob.gamma_rad);
-  result.load_factor = pull_up_load_factor(prob.pitch_rate_rad_s, prob.speed_m_s, prob.gamma_rad);
+  result.load_factor = pull_up_load_factor(prob.q_free ? o.p(1) : prob.pitch_rate_rad_s, prob.speed_m_s,
+                                           prob.gamma_rad);
   if (prob.alpha_free) result.fixed_effector = prob.fixed;
   if (x.allFinite() && u.allFinite()) {
     LookupCounter counter;

@@ -19,12 +19,15 @@ namespace aerolpv::trim_internal {
 /// `p` (all of order one):
 ///   alpha given (paper):   p = [elevator_rad, stabilizer_rad, T / thrust_scale]
 ///   alpha free (others):   p = [alpha_rad, free effector rad, T / thrust_scale]
+///   q free (at-alpha):     p = [elevator_rad, q_rad_s, T / thrust_scale],
+///                          stabilizer at fixed_value_rad
 struct TrimProblem {
   double speed_m_s = 0.0;
   double altitude_m = 0.0;
   double gamma_rad = 0.0;         ///< theta = alpha + gamma
   double pitch_rate_rad_s = 0.0;  ///< q of the state
   bool alpha_free = false;
+  bool q_free = false;  ///< at-alpha: the pitch rate q is the second unknown (alpha_free == false)
   double alpha_rad = 0.0;  ///< given alpha (alpha_free == false)
   FixedEffector fixed = FixedEffector::kElevator;
   double fixed_value_rad = 0.0;
@@ -105,6 +108,10 @@ struct PhysicsEstimate {
 };
 PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double altitude_m,
                                  double gamma_rad, double load_factor);
+
+/// The load factor the static lift at `alpha` (controls at zero) gives in
+/// level flight, n = CL qS / W: a first guess of the at-alpha trim's q.
+double load_factor_estimate(const Aircraft& ac, double alpha_rad, double speed_m_s, double altitude_m);
 
 /// Fills the result fields common to every mode from a solve: state,
 /// controls, residual, flight path, load factor, clamped lookups, limits,

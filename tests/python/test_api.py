@@ -97,7 +97,7 @@ def test_trim_result_object(paper_trim):
 
 def test_every_trim_mode(aircraft):
     infos = aerolpv.trim_mode_infos()
-    assert [i["name"] for i in infos] == ["paper", "conventional", "climb", "pull-up"]
+    assert [i["name"] for i in infos] == ["paper", "conventional", "climb", "pull-up", "at-alpha"]
     conv = aerolpv.trim_conventional(aircraft, 203.0, 7000.0)
     assert conv.mode == "conventional" and conv.converged and conv.fixed_effector == "elevator"
     assert abs(conv.elevator_deg) < 1e-12

@@ -128,3 +128,61 @@ def test_cli_bad_aircraft_gives_one_line_exit_2_and_no_output(tmp_path):
     r = run_cli("trim", "--aircraft", str(DATA / "737" / "737.xml"), "--speed", "200", "--altitude", "5000",
                 "--set", "fcs/x=abc")
     assert r.returncode == 2 and "not a finite number" in r.stderr, r.stderr
+
+
+def _max_real_eigenvalue(a):
+    return max(np.linalg.eigvals(np.asarray(a, dtype=float)).real)
+
+
+@pytest.mark.parametrize("jet", JETS)
+def test_cli_export_function_and_its_lpv_norm(jet, tmp_path):
+    """export --model function on every jet (the trim point's alpha is the
+    level trim's, found by the CLI), then lpv-norm of the export: its verdict
+    (unstable node or a bound) is checked against numpy's eigenvalues of the
+    exported A at the exported, usable nodes."""
+    row = reference_trims(jet)[0]
+    speed, alt = row["vt_mps"], str(float(row["h_sl_ft"]) * 0.3048)
+    out = tmp_path / "fs.json"
+    common = ["--aircraft", str(DATA / jet / (jet + ".xml")), "--fuel-fraction", row["set_fuel_fraction"]]
+    r = run_cli("export", *common, "--model", "function", "--trim-speed", speed, "--trim-altitude", alt,
+                "--out", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    e = json.loads(out.read_text())
+    level = json.loads(run_cli("trim", *common, "--speed", speed, "--altitude", alt, "--json").stdout)
+    z_eq = next(f["data"] for f in e["fields"] if f["name"] == "z_eq")
+    assert z_eq[0] == pytest.approx(math.radians(level["alpha_deg"]), abs=1e-9)
+    a = np.asarray(e["A"], dtype=float).reshape(-1, 5, 5)
+    mask = np.asarray(e["mask"], dtype=bool).reshape(-1)
+    assert a.shape[0] == mask.size
+    unstable = any(_max_real_eigenvalue(a[k]) > 0 for k in range(mask.size) if mask[k])
+    r = run_cli("lpv-norm", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    n = json.loads(r.stdout)
+    assert n["status"] == ("unstable_node" if unstable else "bounded"), n["message"]
+
+
+def test_cli_lpv_norm_of_a_stable_737_grid_is_certified(tmp_path):
+    out = tmp_path / "grid.json"
+    r = run_cli("export", "--aircraft", str(DATA / "737" / "737.xml"), "--model", "jacobian-grid",
+                "--jacobian-grid-alpha-deg", "3,4", "--jacobian-grid-speed-m-s", "200,220",
+                "--jacobian-grid-altitude-m", "6000,7000", "--insert-trim-point", "false", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    e = json.loads(out.read_text())
+    a = np.asarray(e["A"], dtype=float).reshape(-1, 5, 5)
+    b = np.asarray(e["B"], dtype=float).reshape(-1, 5, 3)
+    assert all(_max_real_eigenvalue(ak) < 0 for ak in a)
+    r = run_cli("lpv-norm", str(out), "--inputs", "elevator", "--outputs", "alpha,q", "--json")
+    assert r.returncode == 0, r.stderr
+    n = json.loads(r.stdout)
+    assert n["status"] == "bounded", n["message"]
+    # The lower bound is the largest nodal H-infinity norm: a frequency sweep of
+    # every node (elevator to alpha and q) reaches it within the sweep's
+    # resolution and never exceeds it.
+    sweep = 0.0
+    for ak, bk in zip(a, b):
+        for w in np.logspace(-4, 2, 3000):
+            g = np.linalg.solve(1j * w * np.eye(5) - ak, bk[:, [0]])[[0, 1], :]
+            sweep = max(sweep, np.linalg.svd(g, compute_uv=False)[0])
+    assert sweep <= n["lower_bound"] * (1 + 1e-9)
+    assert sweep >= n["lower_bound"] * (1 - 1e-3)
+    assert n["upper_bound"] >= n["lower_bound"]

@@ -42,15 +42,33 @@ struct LpvNormOptions {
   std::vector<BasisFunction> basis;
   /// Strict LMIs are imposed as `<= -strictness I`.
   double strictness = 1e-7;
+  /// Solve the LMIs in balanced state coordinates x = T x_s, with one
+  /// diagonal T of powers of two for every node (balance_states()): the
+  /// induced L2 norm does not change, and an SI model whose states differ by
+  /// orders of magnitude (rad, m/s, m) stops being ill-conditioned. The
+  /// reported Lyapunov matrices are in the original coordinates.
+  bool balance_states = true;
   sdp::SdpOptions sdp;
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit(field("strictness", &strictness).at_least(0).at_most(1)
                  .described("strict LMIs are imposed as <= -strictness I"));
+    a->Visit(field("balance_states", &balance_states)
+                 .described("solve in balanced state coordinates (one diagonal scaling for all nodes)"));
     a->Visit(field("sdp", &sdp).described("SDP solver options"));
   }
 };
+
+/// The diagonal state scaling `t` (powers of two) that balances the nodes'
+/// mean `[|A| |B|; |C| 0]` over the states (Osborne's iteration): in
+/// `x = diag(t) x_s` the rows and columns of the state part have comparable
+/// norms. All ones for a system that is balanced already.
+Eigen::VectorXd balance_states(const GriddedLpvSystem& system);
+
+/// The system in the coordinates `x = diag(t) x_s`: A_s = T^-1 A T, B_s =
+/// T^-1 B, C_s = C T (same grid, names and mask).
+GriddedLpvSystem scale_states(const GriddedLpvSystem& system, const Eigen::VectorXd& t);
 
 /// The LTI analysis of one node.
 struct NodeAnalysis {

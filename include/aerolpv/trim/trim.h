@@ -21,6 +21,7 @@
 /// | conventional   | V, h, gamma, one effector | alpha, other effector, T    | 0                      | alpha + gamma |
 /// | climb/descent  | as conventional, gamma!=0 | alpha, other effector, T    | 0                      | alpha + gamma |
 /// | pull-up        | V, h, gamma, n (or q)     | alpha, other effector, T    | g (n - cos gamma) / V  | alpha + gamma |
+/// | at-alpha       | alpha, V, h, stabilizer   | elevator, q, T              | solved (n = 1 + qV/g)  | alpha         |
 ///
 /// Solved by Newton's method on the exact AD Jacobian (AutoDiffN<3>) with a
 /// backtracking line search and a Levenberg-Marquardt fallback step, from a
@@ -53,14 +54,15 @@ enum class TrimMode {
   kConventional,  ///< given (V, h, gamma) and one fixed pitch effector; solve (alpha, other effector, thrust)
   kClimb,         ///< kConventional with gamma != 0 (climb > 0, descent < 0)
   kPullUp,        ///< steady pitch rate q = g (n - cos gamma) / V at the bottom (n > cos gamma) or top of a manoeuvre
+  kAtAlpha,       ///< given (alpha, V, h), gamma = 0, stabilizer fixed; solve (elevator, q, thrust): pull-up or push-over
 };
 
 template <>
 struct EnumNames<TrimMode> {
   static constexpr std::string_view kWhat = "trim mode";
-  static constexpr std::array<std::pair<TrimMode, std::string_view>, 4> kNames{{
+  static constexpr std::array<std::pair<TrimMode, std::string_view>, 5> kNames{{
       {TrimMode::kPaper, "paper"}, {TrimMode::kConventional, "conventional"}, {TrimMode::kClimb, "climb"},
-      {TrimMode::kPullUp, "pull-up"}}};
+      {TrimMode::kPullUp, "pull-up"}, {TrimMode::kAtAlpha, "at-alpha"}}};
   static constexpr std::array<std::pair<TrimMode, std::string_view>, 6> kAliases{{
       {TrimMode::kPaper, "level-at-alpha"}, {TrimMode::kConventional, "level"}, {TrimMode::kClimb, "descent"},
       {TrimMode::kPullUp, "pullup"}, {TrimMode::kPullUp, "push-over"}, {TrimMode::kPullUp, "pushover"}}};
@@ -174,6 +176,31 @@ Eigen::Vector3d scaled_trim_residual(const Aircraft& ac, const AeroOptions& aero
 /// @throws InputError if an argument is not finite or is outside the model's range.
 TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
                              double speed_m_s, double altitude_m, const TrimOptions& options = {});
+
+/// The trim at a given `(alpha, V, h)` with gamma = 0 and the stabilizer held
+/// at `stabilizer_rad` (0 for an aircraft without one): solves the elevator,
+/// the pitch rate q and the thrust, with V' = alpha' = q' = 0 and theta =
+/// alpha. The lift alpha gives sets the load factor n = 1 + q V / g: the
+/// bottom of a pull-up (n > 1), level flight (n = 1) or the top of a
+/// push-over (n < 1), the instantaneous equilibrium of trim_pull_up with
+/// alpha given instead of n. It exists for every alpha of the data (q enters
+/// the lift balance linearly), unlike a climb at fixed alpha, whose
+/// flight-path angle folds at level flight (cos gamma = L / W). A load factor
+/// outside [-1, 4] g is a violation (`load_factor_min` / `load_factor_max`),
+/// not thrown. Mode kAtAlpha.
+/// @throws InputError for non-finite or out-of-range arguments.
+TrimResult trim_at_alpha(const Aircraft& ac, const AeroOptions& aero, double alpha_rad, double speed_m_s,
+                         double altitude_m, double stabilizer_rad = 0.0, const TrimOptions& options = {});
+
+/// The trim of the quasi-LPV models' scheduling family at `z = (alpha, V,
+/// h)`, for any aircraft: the paper's level trim (trim_level_flight) when the
+/// aircraft has a stabilizer, and otherwise trim_at_alpha with no stabilizer,
+/// whose pitch rate is free (the aircraft has two pitch controls, the
+/// elevator and the thrust, for three equations; a level trim exists only on
+/// the curve alpha_1g(V, h), where q = 0). See docs/lpv.md, "Aircraft without
+/// a stabilizer".
+TrimResult trim_scheduling_point(const Aircraft& ac, const AeroOptions& aero, double alpha_rad,
+                                 double speed_m_s, double altitude_m, const TrimOptions& options = {});
 
 /// Conventional trim: straight flight at `(V, h)` and flight-path angle
 /// `gamma` with one pitch effector fixed, solving alpha, the other effector

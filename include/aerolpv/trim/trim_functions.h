@@ -3,8 +3,19 @@
 /// The trim functions of the State Transformation quasi-LPV model (Marcos &
 /// Balas, Section 5.2, after Shamma & Cloutier): for the scheduling state
 /// `z = [alpha, V, h]`, the equilibrium non-scheduling state `w_eq(z) = [q_eq,
-/// theta_eq]` and controls `u_eq(z) = [delta_e, sigma, T_n]` of the paper-mode
-/// trim (level flight at the given z), with their exact derivatives.
+/// theta_eq]` and controls `u_eq(z) = [delta_e, sigma, T_n]` of the
+/// scheduling trim at z (trim_scheduling_point: the paper-mode level trim, or
+/// for an aircraft without a stabilizer the at-alpha trim with the pitch rate
+/// free), with their exact derivatives.
+///
+/// ## Aircraft without a stabilizer
+///
+/// The unknowns are then `[delta_e, q, T_n]` (sigma = 0): `w_eq = [q_eq(z),
+/// alpha]`, the instantaneous pull-up or push-over equilibrium with load
+/// factor n = 1 + q_eq V / g (level flight on the curve where q_eq = 0). The
+/// family is not steady in theta: `theta' = q_eq` is `w_dot_eq`, which the
+/// State Transformation model adds (zero in paper mode). `dq_eq/dz` comes
+/// from the same implicit-function solve.
 ///
 /// ## Derivatives by the implicit-function theorem
 ///
@@ -42,11 +53,13 @@ namespace aerolpv {
 
 /// The trim functions and their derivatives at one z.
 struct TrimFunctionValue {
-  TrimResult trim;            ///< the paper-mode trim at z (acceptable or not)
+  TrimResult trim;            ///< the scheduling trim at z (acceptable or not)
   Eigen::Vector2d w_eq = Eigen::Vector2d::Zero();  ///< [q_eq rad/s, theta_eq rad]
   Eigen::Vector3d u_eq = Eigen::Vector3d::Zero();  ///< [elevator rad, stabilizer rad, thrust N/engine] (InputIndex order)
   /// d w_eq / d z, rows NonSchedulingIndex, columns SchedulingIndex (units of w over units of z).
   Eigen::Matrix<double, 2, 3> dw_dz = Eigen::Matrix<double, 2, 3>::Zero();
+  /// w' at the trim: [0, q_eq] (exactly zero for a level trim).
+  Eigen::Vector2d w_dot_eq = Eigen::Vector2d::Zero();
   /// d u_eq / d z, rows InputIndex, columns SchedulingIndex (e.g. N per m/s for thrust/speed).
   Eigen::Matrix3d du_dz = Eigen::Matrix3d::Zero();
   /// False when the trim did not converge or dr/du is singular there; du_dz

@@ -57,8 +57,8 @@ struct TrimModeInfo {
   std::string_view solved;    ///< what it solves for
 };
 
-/// The four modes in TrimMode order.
-const std::array<TrimModeInfo, 4>& trim_mode_infos();
+/// The five modes in TrimMode order.
+const std::array<TrimModeInfo, 5>& trim_mode_infos();
 
 /// The description of `mode`.
 const TrimModeInfo& trim_mode_info(TrimMode mode);

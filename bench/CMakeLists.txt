@@ -4,7 +4,8 @@ file(GLOB AEROLPV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 if(AEROLPV_BENCH_SOURCES)
   add_executable(aerolpv_bench ${AEROLPV_BENCH_SOURCES})
   target_link_libraries(aerolpv_bench PRIVATE aerolpv aerolpv_studies benchmark::benchmark benchmark::benchmark_main OpenMP::OpenMP_CXX)
-  target_compile_definitions(aerolpv_bench PRIVATE AEROLPV_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(aerolpv_bench PRIVATE AEROLPV_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    AEROLPV_BENCH_FIXTURE_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
   aerolpv_precompile(aerolpv_bench <benchmark/benchmark.h>)
 endif()
 

@@ -1,16 +1,26 @@
 // SPDX-License-Identifier: Apache-2.0
 // Benchmarks of an imported JSBSim aircraft (data/jsbsim/737, B747): loading
-// the file, the right-hand side and its AD Jacobian, and a cold level trim.
+// the file, the right-hand side and its AD Jacobian, a cold level trim, and
+// (all five jets) the 60-s elevator-step run of the JSBSim reference
+// comparison (tests/aircraft/jsbsim_response_test.cc) at the loosest DOPRI5
+// tolerance as accurate against JSBSim at 12 kHz as JSBSim at 120 Hz.
 // JSBSim's own times on the same files: tools/jsbsim_reference/timings.md.
 // Run: build/bench/aerolpv_bench --benchmark_filter=Jsbsim
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "aerolpv/aircraft/jsbsim_loader.h"
+#include "aerolpv/core/units.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
+#include "aerolpv/model/nonlinear_model.h"
+#include "aerolpv/sim/simulator.h"
 #include "aerolpv/trim/trim.h"
 
 namespace aerolpv {
@@ -91,6 +101,105 @@ void BM_JsbsimTrimCold(benchmark::State& state) {
   state.SetLabel(jet_name(which));
 }
 BENCHMARK(BM_JsbsimTrimCold)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The 60-s (F-16: 3-s) elevator step from JSBSim's cruise_heavy trim, fed
+// JSBSim's 12 kHz thrust history (linear between its 10 Hz / 1 Hz samples:
+// 150 breakpoints, each an integrator restart), as in
+// jsbsim_response_test.cc. DOPRI5 at rtol 1e-3 (atol 1e-5): at this and every
+// tighter tolerance aerolpv's largest error against JSBSim at 12 kHz is the
+// same (docs/performance.md) and, except the A320's h (a model difference,
+// not integration), below JSBSim-at-120-Hz's. Arg 1 = 0: the thrust history;
+// 1: the trim thrust held (JSBSim's timed 60-s run holds its controls).
+struct StepCase {
+  std::shared_ptr<const Aircraft> aircraft;
+  StateVectord x0;
+  InputVectord u0;
+  InputSignals with_thrust, held_thrust;
+  double window_s = 0.0;
+};
+
+std::vector<std::vector<std::string>> read_bench_csv(const std::filesystem::path& p, std::vector<std::string>& header) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::string line;
+  std::getline(in, line);
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    return cells;
+  };
+  header = split(line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line))
+    if (!line.empty()) rows.push_back(split(line));
+  return rows;
+}
+
+const char* const kStepJets[] = {"737", "B747", "A320", "MD11", "f16"};
+
+const StepCase& step_case(int which) {
+  static std::vector<std::unique_ptr<StepCase>> cases(5);
+  auto& c = cases.at(static_cast<size_t>(which));
+  if (c) return *c;
+  const std::string jet = kStepJets[which];
+  const auto dir = std::filesystem::path(AEROLPV_BENCH_FIXTURE_DIR) / "jsbsim_reference" / jet;
+  std::vector<std::string> th, sh;
+  const auto trim = read_bench_csv(dir / "trim.csv", th);
+  const auto step = read_bench_csv(dir / "step_cruise_heavy_dt12000.csv", sh);
+  auto col = [](const std::vector<std::string>& h, const std::string& name) {
+    for (size_t k = 0; k < h.size(); ++k)
+      if (h[k] == name) return k;
+    throw std::runtime_error("no column " + name);
+  };
+  size_t r = 0;
+  while (trim.at(r).at(col(th, "point")) != "cruise_heavy") ++r;
+  auto tv = [&](const std::string& name) { return std::stod(trim[r].at(col(th, name))); };
+  c = std::make_unique<StepCase>();
+  JsbsimConfiguration conf;
+  conf.fuel_fraction = tv("set_fuel_fraction");
+  if (jet == "f16") conf.properties = {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}};
+  c->aircraft = std::make_shared<const Aircraft>(load_jsbsim_aircraft(jsbsim_file(jet), conf));
+  c->x0 << tv("alpha_rad"), tv("q_rad_s"), tv("vt_fps") * units::kFtToM, tv("theta_rad"), tv("h_sl_ft") * units::kFtToM;
+  c->u0 << tv("elevator_pos_rad"), 0.0, tv("thrust_N_0");
+  std::vector<double> t, inc;
+  for (const auto& row : step) {
+    t.push_back(std::stod(row.at(col(sh, "t_s"))));
+    inc.push_back(std::stod(row.at(col(sh, "thrust_lbf_0"))) * units::kLbfToN - c->u0(InputIndex::kThrust));
+  }
+  c->window_s = t.back();
+  const double step_rad = (jet == "f16" ? -0.05 : -1.0) * units::kDegToRad;
+  c->with_thrust.elevator.push_back(Signal::Step(1.0, step_rad));
+  c->with_thrust.thrust.push_back(Signal::Series(t, inc));
+  c->held_thrust.elevator.push_back(Signal::Step(1.0, step_rad));
+  return *c;
+}
+
+void BM_JsbsimStepRun(benchmark::State& state) {
+  const StepCase& c = step_case(static_cast<int>(state.range(0)));
+  const NonlinearModel model(c.aircraft, AeroOptions{});
+  SimulationOptions o;
+  o.duration_s = c.window_s;
+  o.output_rate_hz = 10.0;
+  o.rtol = 1e-3;
+  o.atol = 1e-5;
+  const InputSignals& in = state.range(1) == 0 ? c.with_thrust : c.held_thrust;
+  long rhs = 0;
+  for (auto _ : state) {
+    SimulationResult res = simulate(model, c.x0, c.u0, in, o);
+    if (!res.summary.completed()) state.SkipWithError("run did not complete");
+    rhs = res.summary.rhs_evaluations;
+    benchmark::DoNotOptimize(res);
+  }
+  state.SetLabel(std::string(kStepJets[state.range(0)]) + (state.range(1) == 0 ? " thrust history" : " thrust held") +
+                 " " + std::to_string(c.window_s).substr(0, 4) + " s");
+  state.counters["rhs"] = static_cast<double>(rhs);
+}
+BENCHMARK(BM_JsbsimStepRun)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace aerolpv

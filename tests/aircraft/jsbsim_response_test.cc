@@ -530,7 +530,7 @@ void check_against(const std::string& what, const AerolpvRuns& a, const JsbsimRu
                                         << " + A " << a.integration[v] << " + T " << a.thrust_feed[v] << " + R "
                                         << ref.rounding[v] << " + P " << position[v] << " + E " << a.named[v];
     if (print_table()) {
-      std::printf("| %s | %s | %.3g | %.3g | %.3g | %.3g | %.3g | %.2g | %.2g | %.2g | %.2g | %.3g |\n", what.c_str(),
+      std::printf("| %s | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.2g | %.2g | %.2g | %.2g | %.3g |\n", what.c_str(),
                   kVarName[v], plain[v], bound_plain[v], corrected[v], common[v], jsbsim_error[v],
                   a.integration[v], a.thrust_feed[v], ref.rounding[v], position[v], a.named[v]);
     }
@@ -610,8 +610,9 @@ TEST(JsbsimResponse, StepResponsesMatchJsbsimAt120HzWithinDerivedBounds) {
 // Known to fail (docs/aircraft.md, "60-s responses"): with the named
 // differences added to aerolpv, within J + A + T + R + P (at 120 Hz: 5 of 100
 // checks over by <= 0.05 %); and against JSBSim at 12 kHz (plain: the 737's V
-// over by 0.5 %; corrected: the angles 0.3-4 % above JSBSim's own estimated
-// 12-kHz error, V up to 2.4 x). Kept as the open item it is, not widened;
+// over by 0.5 %; corrected: 12 angle checks up to 10 % above the bound, which
+// is JSBSim's own estimated 12-kHz error there, and V 1.4-2.3 x its bound for
+// three jets). Kept as the open item it is, not widened;
 // run with --gtest_also_run_disabled_tests (and the environment variable
 // AEROLPV_PRINT_JSBSIM_RESPONSE_TABLE for the table of docs/aircraft.md).
 TEST(JsbsimResponse, DISABLED_NamedDifferencesRemovedAndTwelveKilohertzReference) {

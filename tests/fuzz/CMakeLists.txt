@@ -48,16 +48,24 @@ set(AEROLPV_FUZZ_EXPORT_SOURCES
 list(APPEND AEROLPV_FUZZ_TARGETS lpv_system_json lpv_system_mat synthesis_problem)
 set(AEROLPV_FUZZ_LPV_SOURCES
   ${PROJECT_SOURCE_DIR}/src/lpv/lpv_system_file.cc ${PROJECT_SOURCE_DIR}/src/lpv/synthesis_problem.cc)
+# The JSBSim aircraft importer (issue 23): its XML reader, properties,
+# function compiler and loader; it builds expression graphs, so whole library.
+list(APPEND AEROLPV_FUZZ_TARGETS jsbsim_xml)
+set(AEROLPV_FUZZ_JSBSIM_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/aircraft/jsbsim/jsbsim_loader.cc ${PROJECT_SOURCE_DIR}/src/aircraft/jsbsim/xml_file.cc
+  ${PROJECT_SOURCE_DIR}/src/aircraft/jsbsim/function_compiler.cc ${PROJECT_SOURCE_DIR}/src/aircraft/jsbsim/properties.cc)
 
 if(AEROLPV_SANITIZE)
   # The sanitized library's own objects: the parser and export-reader
   # sources get the coverage instrumentation there (a source property also
   # keeps them out of unity batches), and every target links the library.
   # clang refuses a precompiled header built without the flag, so these
-  # nine files also skip the library's PCH.
+  # thirteen files also skip the library's PCH.
   set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES} ${AEROLPV_FUZZ_LPV_SOURCES}
+    ${AEROLPV_FUZZ_JSBSIM_SOURCES}
     TARGET_DIRECTORY aerolpv APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   set_property(SOURCE ${AEROLPV_FUZZ_PARSER_SOURCES} ${AEROLPV_FUZZ_EXPORT_SOURCES} ${AEROLPV_FUZZ_LPV_SOURCES}
+    ${AEROLPV_FUZZ_JSBSIM_SOURCES}
     TARGET_DIRECTORY aerolpv PROPERTY SKIP_PRECOMPILE_HEADERS ON)
   set(AEROLPV_FUZZ_LINK_DEFAULT aerolpv)
 else()
@@ -87,6 +95,16 @@ else()
   foreach(name lpv_system_json lpv_system_mat synthesis_problem)
     set(AEROLPV_FUZZ_LINK_${name} aerolpv_fuzz_lpv)
   endforeach()
+  # The importer: an instrumented copy before the whole library, whose own
+  # copies of these four files are kept out of its unity batches (a batch
+  # holding them and other sources would be pulled in too: duplicate symbols).
+  set_property(SOURCE ${AEROLPV_FUZZ_JSBSIM_SOURCES}
+    TARGET_DIRECTORY aerolpv PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
+  add_library(aerolpv_fuzz_jsbsim STATIC ${AEROLPV_FUZZ_JSBSIM_SOURCES})
+  target_include_directories(aerolpv_fuzz_jsbsim PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(aerolpv_fuzz_jsbsim PUBLIC aerolpv_fuzz_parsers aerolpv pugixml::pugixml)
+  target_compile_options(aerolpv_fuzz_jsbsim PRIVATE -fsanitize=fuzzer-no-link)
+  set(AEROLPV_FUZZ_LINK_jsbsim_xml aerolpv_fuzz_jsbsim)
 endif()
 
 foreach(name IN LISTS AEROLPV_FUZZ_TARGETS)

@@ -61,6 +61,8 @@ add_test(NAME test_assertions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scr
 # No two folders of the library include each other (issue 11), and no library
 # folder includes studies/.
 add_test(NAME include_cycles COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_include_cycles.py ${PROJECT_SOURCE_DIR})
+# The generic library includes no aircraft data code (scripts/check_layering.py).
+add_test(NAME layering COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR})
 
 # The reproduction report opens in headless Chromium with all figures loaded
 # (scripts/check_report_html.py; 77 = no chromium, a skip -- a failure under CI).

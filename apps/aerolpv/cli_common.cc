@@ -130,13 +130,13 @@ std::shared_ptr<const Aircraft> AircraftOptions::load() const {
     require_in_range("--xcg", xcg_mac, 0.05, 0.45);
     ac.params.xcg_mac = xcg_mac;
   }
-  if (drag_correction && !ac.tables.cd_cruise_correction) {
+  if (drag_correction && !ac.aero->has_cruise_drag_correction()) {
     throw InputError("--drag-correction: this data set has no corrections.cd_cruise table");
   }
-  if (cm_mach_slope_correction && !ac.tables.cm_mach_slope_correction) {
+  if (cm_mach_slope_correction && !ac.aero->has_cm_mach_slope_correction()) {
     throw InputError("--cm-mach-slope-correction: this data set has no corrections.cm_mach_slope table");
   }
-  if (cm_correction && !ac.tables.cm_mach_correction) {
+  if (cm_correction && !ac.aero->has_cm_mach_correction()) {
     throw InputError("--cm-correction: this data set has no corrections.cm_mach table");
   }
   return std::make_shared<const Aircraft>(std::move(ac));

@@ -17,7 +17,7 @@
 
 #include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/pipeline/trimmed_simulation.h"
 #include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/simulator.h"

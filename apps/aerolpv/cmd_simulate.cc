@@ -77,7 +77,7 @@ Command register_simulate(CLI::App& app) {
     if (args->json) {
       nlohmann::json j = sim_run.summary_json();
       // An imported aircraft's aerodynamics is its file's, not a Hanke build-up.
-      j["aero"] = ac->expression_aero ? std::string("file") : args->aircraft.aero;
+      j["aero"] = ac->aero->defined_by_file() ? std::string("file") : args->aircraft.aero;
       j["aircraft"] = ac->params.name;
       j["out"] = args->out;
       print_json_line(j);

@@ -27,7 +27,7 @@
 #include <pybind11/stl.h>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/model/state.h"
 
 namespace aerolpv::python {

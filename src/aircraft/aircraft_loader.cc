@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "aerolpv/aircraft/hanke747/hanke_aero.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/tables/table_csv.h"
@@ -151,7 +153,7 @@ Aircraft load_aircraft(const fs::path& dir) {
   l.mach_min = mmin;
   l.mach_max = mmax;
 
-  AeroTables& t = ac.tables;
+  AeroTables t;
   // A table named by the field `<section>.<key>` of aircraft.json.
   auto t2 = [&](std::string_view key, const char* row, const char* col,
                 std::string_view section = "tables") {
@@ -200,6 +202,9 @@ Aircraft load_aircraft(const fs::path& dir) {
       t.cm_mach_slope_correction = t2("cm_mach_slope", "mach", "alt_ft", "corrections");
     }
   }
+  auto aero = std::make_shared<const HankeAero>(std::move(t));
+  ac.propulsion = std::make_shared<const HankeThrust>(aero);
+  ac.aero = std::move(aero);
   return ac;
 }
 

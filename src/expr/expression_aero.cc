@@ -7,7 +7,8 @@
 
 namespace aerolpv {
 
-ExpressionAero::ExpressionAero(expr::Graph graph) : graph_(std::move(graph)) {
+ExpressionAero::ExpressionAero(expr::Graph graph, std::string description)
+    : graph_(std::move(graph)), description_(std::move(description)) {
   for (size_t k = 0; k < kAeroOutputNames.size(); ++k) {
     outputs_[k] = graph_.find_output(kAeroOutputNames[k]);
     if (outputs_[k] < 0) {
@@ -41,6 +42,29 @@ ExpressionAero::ExpressionAero(expr::Graph graph) : graph_(std::move(graph)) {
   for (int i : graph_.schedule(std::span<const int>(&cd, 1))) {
     if (done[static_cast<size_t>(i)]) drag_inputs_schedule_.push_back(i);
   }
+}
+
+double ExpressionAero::lift_estimate(const AircraftParams& p, double alpha_rad, double speed_m_s, double altitude_m,
+                                     double mach) const {
+  return terms_t<double>(p, AeroOptions{}, {alpha_rad, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0}, nullptr)
+      .cl_static;
+}
+
+double ExpressionAero::drag_estimate(const AircraftParams& p, double cl, double alpha_rad, double speed_m_s,
+                                     double altitude_m, double mach, double load_factor) const {
+  return drag_t<double>(p, AeroOptions{}, {alpha_rad, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0},
+                        {cl, cl, 0.0, load_factor}, nullptr);
+}
+
+ThrustLimits ThrustGraphModel::limits(const AircraftParams&, double mach, double altitude_m,
+                                      LookupCounter* counter) const {
+  const expr::Graph& g = thrust_.graph;
+  std::vector<double> vars(static_cast<size_t>(g.num_variables()), 0.0);
+  if (const int i = g.find_variable("mach"); i >= 0) vars[static_cast<size_t>(i)] = mach;
+  if (const int i = g.find_variable("altitude_m"); i >= 0) vars[static_cast<size_t>(i)] = altitude_m;
+  std::vector<double> v(static_cast<size_t>(g.num_nodes()));
+  g.evaluate<double>(vars, v, expr::EvalOptions{counter, Interpolation::kLinear});
+  return {v[static_cast<size_t>(g.find_output("idle_n"))], v[static_cast<size_t>(g.find_output("max_n"))]};
 }
 
 }  // namespace aerolpv

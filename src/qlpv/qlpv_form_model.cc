@@ -6,19 +6,19 @@
 
 #include <fmt/format.h>
 
-#include "aerolpv/aero/aero_coefficients.h"
+#include "aerolpv/model/aerodynamics.h"
 #include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
 #include "aerolpv/core/error.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/core/validate.h"
 #include "qlpv_internal.h"
-#include "tangent.h"
+#include "aerolpv/core/tangent.h"
 
 namespace aerolpv {
 namespace {
 
-using qlpv_internal::Tangent;
+using ad::Tangent;
 
 /// (27-28): cos and sin of theta affine in dtheta = theta - theta_eq; the
 /// flight-path terms are cos(theta - alpha), sin(theta - alpha) expanded with
@@ -45,7 +45,7 @@ struct Eq27Attitude {
 template <class T>
 Tangent<T> drag_at_q_eq(const DragContext<T>& c, double q_eq, LookupCounter* counter) {
   using D = Tangent<T>;
-  using qlpv_internal::constant;
+  using ad::constant;
   const AeroCondition<T>& k = c.condition;
   const D q(make_constant<T>(q_eq), make_constant<T>(1.0));
   const AeroCondition<D> cond{constant(k.alpha_rad), q, constant(k.speed_m_s), constant(k.altitude_m),

@@ -206,15 +206,9 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   const double cl_req = load_factor * weight / qs;
   // Invert CL_basic(alpha_w, M) = CL_req by scanning the alpha range.
   const double lo = ac.limits.alpha_min_rad, hi = ac.limits.alpha_max_rad;
-  const double off_deg = p.alpha_w_offset_rad * kRadToDeg;
-  // An imported aircraft: its static lift with the controls at zero.
-  auto condition_at = [&](double alpha) {
-    return AeroCondition<double>{alpha, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0};
-  };
-  auto cl_at = [&](double alpha) {
-    if (ac.expression_aero) return aero_terms(ac, AeroOptions{}, condition_at(alpha)).cl_static;
-    return ac.tables.cl_basic(alpha * kRadToDeg + off_deg, mach);
-  };
+  // The model's static lift with the controls at zero (the Hanke 747:
+  // CL_basic(alpha_w, M)).
+  auto cl_at = [&](double alpha) { return ac.aero->lift_estimate(p, alpha, speed_m_s, altitude_m, mach); };
   double alpha = 0.5 * (lo + hi);
   const int n = 60;
   double a0 = lo, c0 = cl_at(lo);
@@ -230,9 +224,7 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
     c0 = c1;
   }
   if (!found) alpha = cl_req < cl_at(lo) ? lo : hi - 2.0 * units::kDegToRad;
-  const double cd = ac.expression_aero
-                        ? drag_after_lift(ac, AeroOptions{}, condition_at(alpha), cl_req, cl_req, 0.0, load_factor)
-                        : ac.tables.cd_mach(cl_req, mach);
+  const double cd = ac.aero->drag_estimate(p, cl_req, alpha, speed_m_s, altitude_m, mach, load_factor);
   const double thrust_total = qs * cd + weight * std::sin(gamma_rad);
   // thrust per engine / (weight per engine) = total thrust / weight
   return {alpha, thrust_total / weight};
@@ -242,11 +234,7 @@ double load_factor_estimate(const Aircraft& ac, double alpha_rad, double speed_m
   const AtmosphereState<double> atm = isa(altitude_m);
   const double qs = 0.5 * atm.density_kg_m3 * speed_m_s * speed_m_s * ac.params.wing_area_m2;
   const double mach = speed_m_s / atm.speed_of_sound_m_s;
-  const double cl = ac.expression_aero
-                        ? aero_terms(ac, AeroOptions{}, AeroCondition<double>{alpha_rad, 0.0, speed_m_s, altitude_m,
-                                                                               mach, 0.0, 0.0})
-                              .cl_static
-                        : ac.tables.cl_basic(alpha_rad * kRadToDeg + ac.params.alpha_w_offset_rad * kRadToDeg, mach);
+  const double cl = ac.aero->lift_estimate(ac.params, alpha_rad, speed_m_s, altitude_m, mach);
   return cl * qs / (ac.params.mass_kg * units::kStandardGravity);
 }
 

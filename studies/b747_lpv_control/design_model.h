@@ -26,7 +26,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/control/actuator.h"
 #include "aerolpv/linear/linearize.h"
 #include "aerolpv/lpv/gridded_lpv_system.h"

@@ -25,7 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "marcos_balas_2001/result.h"
 
 namespace aerolpv {

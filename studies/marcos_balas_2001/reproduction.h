@@ -62,7 +62,7 @@
 #include <memory>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "marcos_balas_2001/experiments.h"
 #include "marcos_balas_2001/options.h"
 #include "marcos_balas_2001/paper_data.h"

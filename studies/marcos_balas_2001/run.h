@@ -13,7 +13,7 @@
 #include <atomic>
 #include <memory>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "marcos_balas_2001/plan.h"
 #include "marcos_balas_2001/result.h"
 

@@ -14,11 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "aerolpv/aero/aero_coefficients.h"
+#include "aerolpv/aircraft/hanke747/hanke_aero.h"
+#include "aerolpv/model/aerodynamics.h"
 #include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
@@ -155,16 +157,16 @@ double cm_alpha(const Aircraft& ac, const AeroOptions& opt, const StabilizerTrim
 
 TEST(AeroCorrectionsLoad, BothTablesLoadFromAircraftJson) {
   const Aircraft& ac = *test::b747();
-  ASSERT_TRUE(ac.tables.cd_cruise_correction.has_value());
-  ASSERT_TRUE(ac.tables.cm_mach_correction.has_value());
-  const Table2D& dcd = *ac.tables.cd_cruise_correction;
-  const Table2D& dcm = *ac.tables.cm_mach_correction;
+  ASSERT_TRUE(hanke_tables(ac).cd_cruise_correction.has_value());
+  ASSERT_TRUE(hanke_tables(ac).cm_mach_correction.has_value());
+  const Table2D& dcd = *hanke_tables(ac).cd_cruise_correction;
+  const Table2D& dcm = *hanke_tables(ac).cm_mach_correction;
   EXPECT_EQ(dcd.row_axis().name, "CL_star");
   EXPECT_EQ(dcd.col_axis().name, "mach");
   EXPECT_EQ(dcm.row_axis().name, "alpha_w_deg");
   EXPECT_EQ(dcm.col_axis().name, "mach");
   // The correction grids span the base tables they correct.
-  const Table2D& cd = ac.tables.cd_mach;
+  const Table2D& cd = hanke_tables(ac).cd_mach;
   EXPECT_EQ(dcd.row_axis().breakpoints.front(), cd.row_axis().breakpoints.front());
   EXPECT_EQ(dcd.row_axis().breakpoints.back(), cd.row_axis().breakpoints.back());
   EXPECT_EQ(dcd.col_axis().breakpoints.front(), cd.col_axis().breakpoints.front());
@@ -177,7 +179,7 @@ TEST(AeroCorrectionsLoad, BothTablesLoadFromAircraftJson) {
 // ------------------------------------------------------------------ zero where documented
 
 TEST(AeroCorrectionsZero, DragCorrectionIsZeroWhereTheTableIsKept) {
-  const Table2D& dcd = *test::b747()->tables.cd_cruise_correction;
+  const Table2D& dcd = *hanke_tables(*test::b747()).cd_cruise_correction;
   // CL* <= 0.6 at M <= 0.7 (SL and 20 kft cruise, the paper's envelope at
   // moderate CL*), CL* <= 0.2 at every Mach, and the table end CL* = 1.3.
   for (int j = 0; j <= 14; ++j) {
@@ -201,8 +203,8 @@ TEST(AeroCorrectionsZero, CorrectedDragPolarIsPhysical) {
   // base + correction: CD non-decreasing in CL* above 0.2 and, from M 0.7,
   // non-decreasing in Mach (drag rise), on a fine grid.
   const Aircraft& ac = *test::b747();
-  const Table2D& cd = ac.tables.cd_mach;
-  const Table2D& dcd = *ac.tables.cd_cruise_correction;
+  const Table2D& cd = hanke_tables(ac).cd_mach;
+  const Table2D& dcd = *hanke_tables(ac).cd_cruise_correction;
   auto total = [&](double cl, double m) { return cd(cl, m) + dcd(cl, m); };
   for (double m = 0.0; m <= 0.92 + 1e-9; m += 0.01) {
     for (double cl = 0.2; cl < 1.3; cl += 0.01) {
@@ -218,7 +220,7 @@ TEST(AeroCorrectionsZero, CorrectedDragPolarIsPhysical) {
 }
 
 TEST(AeroCorrectionsZero, CmCorrectionIsZeroBelowMach075AndAtTheReferenceAlpha) {
-  const Table2D& dcm = *test::b747()->tables.cm_mach_correction;
+  const Table2D& dcm = *hanke_tables(*test::b747()).cm_mach_correction;
   for (int i = 0; i <= 60; ++i) {
     const double aw = -5.0 + 0.5 * i;
     for (int j = 0; j <= 15; ++j) EXPECT_EQ(dcm(aw, j / 20.0), 0.0) << aw << " " << j / 20.0;
@@ -239,8 +241,12 @@ TEST(AeroCorrectionsZero, CmCorrectionIsZeroBelowMach075AndAtTheReferenceAlpha) 
 TEST(AeroCorrectionsOff, ModelIsTheRawBuildUpWhenSwitchedOff) {
   const Aircraft& ac = *test::b747();
   Aircraft bare = ac;
-  bare.tables.cd_cruise_correction.reset();
-  bare.tables.cm_mach_correction.reset();
+  AeroTables raw_tables = hanke_tables(ac);
+  raw_tables.cd_cruise_correction.reset();
+  raw_tables.cm_mach_correction.reset();
+  const auto raw_aero = std::make_shared<const HankeAero>(std::move(raw_tables));
+  bare.aero = raw_aero;
+  bare.propulsion = std::make_shared<const HankeThrust>(raw_aero);
   for (AeroModelKind kind : {AeroModelKind::kReduced, AeroModelKind::kComplete}) {
     const AeroOptions off = options(kind, false, false);
     const AeroOptions on = options(kind, true, true);
@@ -261,9 +267,9 @@ TEST(AeroCorrectionsOff, ModelIsTheRawBuildUpWhenSwitchedOff) {
           EXPECT_EQ(q1.cd, q2.cd);
           EXPECT_EQ(q1.cm, q2.cm);
           // Off: the drag is the raw Hanke table (plus, complete model, the stabilizer drag).
-          double raw = ac.tables.cd_mach(q1.cl_star, q1.mach);
+          double raw = hanke_tables(ac).cd_mach(q1.cl_star, q1.mach);
           if (kind == AeroModelKind::kComplete) {
-            raw += ac.tables.cd_stabilizer(a_deg + 2.0, 0.0) * 0.5;
+            raw += hanke_tables(ac).cd_stabilizer(a_deg + 2.0, 0.0) * 0.5;
           }
           EXPECT_NEAR(q1.cd, raw, 1e-12);
         }
@@ -273,21 +279,21 @@ TEST(AeroCorrectionsOff, ModelIsTheRawBuildUpWhenSwitchedOff) {
   // Off, the reduced model's Cm at zero rate and controls is the raw Cm_basic.
   const AeroCondition<double> c{3.0 * kDegToRad, 0.0, 265.0, 12192.0, 0.9, 0.0, 0.0};
   EXPECT_NEAR(aero_terms(ac, options(AeroModelKind::kReduced, false, false), c).cm_static,
-              ac.tables.cm_basic(5.0, 0.0), 1e-14);
+              hanke_tables(ac).cm_basic(5.0, 0.0), 1e-14);
 }
 
 TEST(AeroCorrectionsOff, EachSwitchAddsExactlyItsTable) {
   const Aircraft& ac = *test::b747();
   const double cl_star = 0.55, m = 0.88, alpha = 1.0 * kDegToRad;
   const AeroOptions base = options(AeroModelKind::kReduced, false, false);
-  const double cd0 = drag_coefficient(ac, base, cl_star, m, alpha, 0.0);
-  const double cd1 = drag_coefficient(ac, options(AeroModelKind::kReduced, true, false), cl_star, m, alpha, 0.0);
-  EXPECT_NEAR(cd1 - cd0, (*ac.tables.cd_cruise_correction)(cl_star, m), 1e-15);
+  const double cd0 = hanke_aero(ac).drag_coefficient(ac.params, base, cl_star, m, alpha, 0.0);
+  const double cd1 = hanke_aero(ac).drag_coefficient(ac.params, options(AeroModelKind::kReduced, true, false), cl_star, m, alpha, 0.0);
+  EXPECT_NEAR(cd1 - cd0, (*hanke_tables(ac).cd_cruise_correction)(cl_star, m), 1e-15);
   EXPECT_LT(cd1, cd0);
   const AeroCondition<double> c{alpha, 0.0, 260.0, 12192.0, m, 0.0, 0.0};
   const double cm0 = aero_terms(ac, base, c).cm_static;
   const double cm1 = aero_terms(ac, options(AeroModelKind::kReduced, false, true), c).cm_static;
-  EXPECT_NEAR(cm1 - cm0, (*ac.tables.cm_mach_correction)(3.0, m), 1e-15);
+  EXPECT_NEAR(cm1 - cm0, (*hanke_tables(ac).cm_mach_correction)(3.0, m), 1e-15);
 }
 
 // ------------------------------------------------------------------ fit against CR-2144

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+#include "aerolpv/aircraft/hanke747/hanke_aero.h"
 #include "aerolpv/aircraft/aircraft_loader.h"
 
 #include <filesystem>
@@ -24,7 +25,7 @@ TEST(AircraftLoader, LoadsTheBuiltInB747InSi) {
   EXPECT_NEAR(ac.params.xcg_mac, 0.25, 0);
   EXPECT_EQ(ac.params.engines, 4);
   EXPECT_NEAR(ac.limits.stabilizer_max_rad * units::kRadToDeg, 3.0, 1e-12);
-  EXPECT_DOUBLE_EQ(ac.tables.cl_basic(5.0, 0.30), 0.41);  // a printed table value
+  EXPECT_DOUBLE_EQ(hanke_tables(ac).cl_basic(5.0, 0.30), 0.41);  // a printed table value
 }
 
 /// A scratch copy of data/b747 that a test may break.

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "aerolpv/aero/aero_coefficients.h"
+#include "aerolpv/model/aerodynamics.h"
 #include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/core/error.h"

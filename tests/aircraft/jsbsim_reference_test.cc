@@ -118,7 +118,7 @@ TEST(JsbsimReference, AerodynamicGraphGivesJsbsimsForcesAtJsbsimsFlightVariables
     for (size_t r = 0; r < t.rows.size(); ++r) at_point.emplace(t.text(r, "point"), load(jet, t.num(r, "set_fuel_fraction")));
     for (size_t r = 0; r < p.rows.size(); ++r) {
       const Aircraft& ac = at_point.at(p.text(r, "point"));
-      const ExpressionAero& m = *ac.expression_aero;
+      const ExpressionAero& m = *expression_aero_of(ac);
       const expr::Graph& g = m.graph();
       const double s_ft2 = ac.params.wing_area_m2 / units::kFt2ToM2;
       const double c_ft = ac.params.mean_chord_m * units::kMToFt;

@@ -341,7 +341,7 @@ class JsbsimDifferencesAdded final : public DynamicModel {
   Coefficients coefficients(const StateVectord& x, const InputVectord& u, const FlightQuantities<double>& fq,
                             double mach) const {
     const Aircraft& ac = model_.aircraft();
-    const ExpressionAero& m = *ac.expression_aero;
+    const ExpressionAero& m = *expression_aero_of(ac);
     const expr::Graph& g = m.graph();
     std::vector<double> vars(static_cast<size_t>(g.num_variables()), 0.0);
     auto set = [&](AeroVariable v, double value) {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+#include "aerolpv/aircraft/hanke747/hanke_aero.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
 
 #include <random>
@@ -118,7 +119,7 @@ TEST(ModelEquations, ReducedAndCompleteDifferByTheDocumentedTerms) {
   longitudinal_derivatives<double>(ac, o_com, x, u, nullptr, &com);
   // Independent recomputation of the complete-model lift from the tables.
   const double mach = red.mach, alt_ft = 7000.0 / 0.3048, aw = 4.29;
-  const AeroTables& t = ac.tables;
+  const AeroTables& t = hanke_tables(ac);
   const double qs = red.dynamic_pressure_pa * ac.params.wing_area_m2;
   const double m = ac.params.mass_kg, g = units::kStandardGravity;
   const double cl_static = red.cl + t.cl_aeroelastic(mach, alt_ft) + t.cl_alpha_aeroelastic(mach, alt_ft) * aw;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/model/state.h"

@@ -43,7 +43,7 @@ TEST(ReliabilityRegressions, TableLookupAtNaNStaysInBounds) {
 // Bug 1 through the CLI: RK4 evaluates its stages at a non-finite state
 // before it checks (rk4.h, Step), so the absurd thrust below sends NaN to
 // the tables (ASan: heap-buffer-overflow at table.h:64 from
-// aero_coefficients.h:71). The run must end as non_finite_state, exit 1,
+// hanke_aero.h, the build-up). The run must end as non_finite_state, exit 1,
 // with no sanitizer report (run by scripts/test_sanitizers.sh).
 TEST(ReliabilityRegressions, AbsurdInputWithRk4EndsAsNonFiniteWithoutAnOutOfBoundsRead) {
   ScratchDir dir("absurd_rk4");

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 
 namespace aerolpv::test {
 

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 /// @file
 /// Loading an aircraft (description JSON plus tables) from a data directory,
-/// and finding the built-in Boeing 747 data with no configuration.
+/// and finding the built-in Boeing 747 data with no configuration. The
+/// tables are the Hanke build-up's (aircraft/hanke747/hanke_aero.h).
 #pragma once
 
 #include <filesystem>
 #include <string>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 
 namespace aerolpv {
 

@@ -19,7 +19,8 @@
 #include <optional>
 #include <string>
 
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/expr/expression_aero.h"
+#include "aerolpv/model/aircraft.h"
 
 namespace aerolpv {
 
@@ -51,5 +52,11 @@ Aircraft load_jsbsim_aircraft(const std::filesystem::path& path, const JsbsimCon
 /// Whether `path` names a JSBSim aircraft (an .xml file, or a directory with
 /// NAME/NAME.xml) rather than an aerolpv data directory (aircraft.json).
 bool is_jsbsim_aircraft_path(const std::filesystem::path& path);
+
+/// The expression-graph aerodynamics of an imported aircraft, or null when
+/// `ac`'s aerodynamics are not an expression graph (the Hanke 747).
+inline const ExpressionAero* expression_aero_of(const Aircraft& ac) {
+  return dynamic_cast<const ExpressionAero*>(ac.aero.get());
+}
 
 }  // namespace aerolpv

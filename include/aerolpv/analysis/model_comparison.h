@@ -24,7 +24,7 @@
 
 #include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/analysis/error_index.h"
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/units.h"

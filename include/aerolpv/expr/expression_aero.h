@@ -4,10 +4,11 @@
 /// drag and pitching-moment coefficients as functions of named flight
 /// variables. It knows no aircraft and no file format: an importer (for
 /// JSBSim files, aircraft/jsbsim_loader.h) compiles an aircraft's functions
-/// into one, and the equations of motion evaluate it through aero_terms(),
-/// with the same code for values and AD Jacobians.
+/// into one, and the equations of motion evaluate it through the AeroModel
+/// interface (aero/aero_model.h), with the same code for values and AD
+/// Jacobians.
 ///
-/// The graph's outputs follow the split of aero/aero_coefficients.h: the lift
+/// The graph's outputs follow the split of aero/aero_model.h: the lift
 /// and moment without the angle-of-attack-rate and load-factor terms, and the
 /// exact coefficients of those terms (the builder checks that the dependence
 /// is affine, so the algebraic loop of the equations of motion has its closed
@@ -16,9 +17,13 @@
 #pragma once
 
 #include <array>
+#include <map>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "aerolpv/aero/aero_model.h"
 #include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/expr/graph.h"
@@ -64,13 +69,56 @@ inline constexpr std::array<std::string_view, static_cast<size_t>(AeroOutput::kC
     "cl_static", "cl_controls", "dcl_dalphadot", "dcl_dnz", "cm_static", "dcm_dalphadot", "dcm_dnz", "cd"};
 
 /// The compiled aerodynamic model. Immutable; shared by every thread.
-class ExpressionAero {
+class ExpressionAero final : public AeroModelFor<ExpressionAero> {
  public:
   /// `graph` must have an output for each AeroOutput name (kAeroOutputNames)
   /// and read only AeroVariable names. The terms outputs must not read the
-  /// variables known only after the lift loop.
+  /// variables known only after the lift loop. `description` names the source
+  /// (e.g. the file).
   /// @throws InputError naming what is missing or misplaced.
-  explicit ExpressionAero(expr::Graph graph);
+  explicit ExpressionAero(expr::Graph graph, std::string description = "expression graph");
+
+  std::string description() const override { return description_; }
+  bool defined_by_file() const override { return true; }
+
+  /// The lift and moment terms (AeroModel::terms).
+  template <class T>
+  AeroTerms<T> terms_t(const AircraftParams&, const AeroOptions& opt, const AeroCondition<T>& c,
+                       LookupCounter* counter) const {
+    const std::vector<T> vars = condition_variables(c);
+    std::vector<T> v = workspace(c);
+    graph_.evaluate<T>(vars, v, terms_schedule_, expr::EvalOptions{counter, opt.interpolation});
+    auto out = [&](AeroOutput o) { return v[static_cast<size_t>(output_node(o))]; };
+    T dcm_dalphadot = out(AeroOutput::kDcmDalphadot);
+    T dcl_dalphadot = out(AeroOutput::kDclDalphadot);
+    if (!opt.alpha_dot_terms) {
+      dcm_dalphadot = make_constant<T>(0.0) * c.mach;
+      dcl_dalphadot = make_constant<T>(0.0) * c.mach;
+    }
+    return {out(AeroOutput::kClStatic), out(AeroOutput::kClControls), dcl_dalphadot, out(AeroOutput::kDclDnz),
+            out(AeroOutput::kCmStatic), dcm_dalphadot, out(AeroOutput::kDcmDnz)};
+  }
+
+  /// The drag with the total lift coefficient, alpha' and n_z it may read
+  /// (AeroModel::drag).
+  template <class T>
+  T drag_t(const AircraftParams&, const AeroOptions& opt, const AeroCondition<T>& c, const DragInputs<T>& in,
+           LookupCounter* counter) const {
+    std::vector<T> vars = condition_variables(c);
+    set_late(vars, AeroVariable::kAlphaDotRadS, opt.alpha_dot_terms ? in.alpha_dot_rad_s : T(in.alpha_dot_rad_s * 0.0));
+    set_late(vars, AeroVariable::kLoadFactor, in.load_factor);
+    set_late(vars, AeroVariable::kLiftCoefficient, in.cl);
+    std::vector<T> v = workspace(c);
+    // The nodes the drag shares with the terms were counted by terms_t.
+    graph_.evaluate<T>(vars, v, drag_inputs_schedule_, expr::EvalOptions{nullptr, opt.interpolation});
+    graph_.evaluate<T>(vars, v, drag_schedule_, expr::EvalOptions{counter, opt.interpolation});
+    return v[static_cast<size_t>(output_node(AeroOutput::kCd))];
+  }
+
+  double lift_estimate(const AircraftParams& p, double alpha_rad, double speed_m_s, double altitude_m,
+                       double mach) const override;
+  double drag_estimate(const AircraftParams& p, double cl, double alpha_rad, double speed_m_s, double altitude_m,
+                       double mach, double load_factor) const override;
 
   const expr::Graph& graph() const { return graph_; }
   int output_node(AeroOutput o) const { return outputs_[static_cast<size_t>(o)]; }
@@ -116,12 +164,42 @@ class ExpressionAero {
   const std::vector<int>& drag_schedule() const { return drag_schedule_; }
 
  private:
+  template <class T>
+  std::vector<T> condition_variables(const AeroCondition<T>& c) const {
+    return variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
+  }
+  /// One value per node of the graph, before evaluation.
+  template <class T>
+  std::vector<T> workspace(const AeroCondition<T>& c) const {
+    return std::vector<T>(static_cast<size_t>(graph_.num_nodes()), make_constant<T>(0.0) * c.mach);
+  }
+
   expr::Graph graph_;
+  std::string description_;
   std::array<int, static_cast<size_t>(AeroOutput::kCount)> outputs_{};
   std::array<int, static_cast<size_t>(AeroVariable::kCount)> variables_{};
   std::vector<int> terms_schedule_;
   std::vector<int> drag_inputs_schedule_;
   std::vector<int> drag_schedule_;
+};
+
+/// Idle and maximum thrust per engine as an expression graph of `mach` and
+/// `altitude_m` (an imported engine deck), outputs `idle_n` and `max_n`.
+struct ThrustGraph {
+  expr::Graph graph;
+  /// The breakpoint range of each table variable (JSBSim property names).
+  std::map<std::string, std::pair<double, double>> ranges;
+};
+
+/// An engine deck given as a ThrustGraph, behind PropulsionModel.
+class ThrustGraphModel final : public PropulsionModel {
+ public:
+  explicit ThrustGraphModel(ThrustGraph thrust) : thrust_(std::move(thrust)) {}
+  const ThrustGraph& thrust() const { return thrust_; }
+  ThrustLimits limits(const AircraftParams& p, double mach, double altitude_m, LookupCounter* counter) const override;
+
+ private:
+  ThrustGraph thrust_;
 };
 
 }  // namespace aerolpv

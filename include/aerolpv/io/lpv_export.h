@@ -53,7 +53,7 @@
 
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/state.h"
 

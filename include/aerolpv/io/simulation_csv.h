@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/sim/simulator.h"
 
 namespace aerolpv {

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/scalar.h"
 #include "aerolpv/model/state.h"
 

@@ -36,7 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/linear/modes.h"
 #include "aerolpv/model/state.h"

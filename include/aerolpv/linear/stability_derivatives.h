@@ -6,7 +6,7 @@
 /// axes, with the four-state (u, w, q, theta) model and modes they give.
 ///
 /// They are exact derivatives of the same templated code as the equations of
-/// motion (aero/aero_coefficients.h, model/longitudinal_dynamics.h), by
+/// motion (aero/aero_model.h, model/longitudinal_dynamics.h), by
 /// forward-mode AD; no finite differences. Build-up terms can be switched off
 /// one at a time in AeroOptions to see what each contributes.
 ///
@@ -51,7 +51,7 @@
 
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/linear/modes.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/trim/trim.h"

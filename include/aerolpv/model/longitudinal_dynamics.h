@@ -22,7 +22,7 @@
 /// linear in them, so the loop is solved in closed form (docs/model.md).
 #pragma once
 
-#include "aerolpv/aero/aero_coefficients.h"
+#include "aerolpv/model/aerodynamics.h"
 #include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/model/state.h"
 
@@ -223,13 +223,7 @@ StateVector<T> longitudinal_derivatives(const Aircraft& ac, const AeroOptions& o
   return longitudinal_derivatives_with(ac, opt, x, u, ExactAttitude{}, ExactDrag{}, counter, quantities);
 }
 
-/// Thrust available per engine at a flight condition (N): idle and maximum,
-/// from the engine lapse tables times the sea-level static rating.
-struct ThrustLimits {
-  double idle_n;
-  double max_n;
-};
-ThrustLimits thrust_limits(const Aircraft& ac, double mach, double altitude_m,
-                           LookupCounter* counter = nullptr);
+/// Thrust available per engine at a flight condition: thrust_limits() of
+/// model/aerodynamics.h.
 
 }  // namespace aerolpv

@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/qlpv/model_factory.h"
 #include "aerolpv/sim/signals.h"

@@ -24,7 +24,7 @@
 
 #include "aerolpv/core/options_schema.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/qlpv/scheduling_grid.h"

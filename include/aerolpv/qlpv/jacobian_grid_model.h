@@ -38,7 +38,7 @@
 #include <memory>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/gridded_lpv_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"

@@ -52,7 +52,7 @@
 #include <optional>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"

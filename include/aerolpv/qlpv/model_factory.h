@@ -25,7 +25,7 @@
 
 #include "aerolpv/trim/paper_point.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/function_decomposition.h"

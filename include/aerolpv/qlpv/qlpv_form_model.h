@@ -75,7 +75,7 @@
 #include <memory>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/scalar.h"
 #include "aerolpv/linear/jacobian.h"
 #include "aerolpv/model/dynamic_model.h"

@@ -70,7 +70,7 @@
 #include <Eigen/Core>
 
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/qlpv/trim_failure_policy.h"
 #include "aerolpv/trim/trim_warm_start.h"

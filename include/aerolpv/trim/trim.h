@@ -42,7 +42,7 @@
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/options_schema.h"
 #include "aerolpv/aero/aero_options.h"
-#include "aerolpv/aircraft/aircraft.h"
+#include "aerolpv/model/aircraft.h"
 #include "aerolpv/core/error.h"  // InputError, thrown for invalid arguments
 #include "aerolpv/model/state.h"
 

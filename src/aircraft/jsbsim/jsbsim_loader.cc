@@ -470,7 +470,7 @@ void Importer::compile_aerodynamics() {
   aero_graph_ = std::move(b_).build(std::move(outputs));
 }
 
-std::shared_ptr<const ThrustGraph> engine_graph(const XmlFile& ef) {
+std::shared_ptr<const ThrustGraphModel> engine_graph(const XmlFile& ef) {
   const pugi::xml_node root = ef.root();
   const pugi::xml_node mil = root.child("milthrust");
   if (!mil) ef.fail(root, "has no <milthrust>");
@@ -501,10 +501,10 @@ std::shared_ptr<const ThrustGraph> engine_graph(const XmlFile& ef) {
   const int keep = b.constant(1.0 - bleed);
   const int idle_n = b.op(Op::kProduct, {f_idle, keep});
   const int max_n = b.op(Op::kProduct, {b.op(Op::kSum, {f_idle, b.op(Op::kProduct, {b.op(Op::kDifference, {b.constant(mil_n), f_idle}), milf})}), keep});
-  auto g = std::make_shared<ThrustGraph>();
-  g->graph = std::move(b).build({{"idle_n", idle_n}, {"max_n", max_n}});
-  for (const auto& [name, r] : compiler.table_ranges()) g->ranges[name] = {r.lo, r.hi};
-  return g;
+  ThrustGraph g;
+  g.graph = std::move(b).build({{"idle_n", idle_n}, {"max_n", max_n}});
+  for (const auto& [name, r] : compiler.table_ranges()) g.ranges[name] = {r.lo, r.hi};
+  return std::make_shared<const ThrustGraphModel>(std::move(g));
 }
 
 Aircraft Importer::run() {
@@ -544,10 +544,11 @@ Aircraft Importer::run() {
   p.thrust_arm_m = arm / static_cast<double>(thrusters_.size());
   p.thrust_inclination_rad = std::atan2(sin_sum, cos_sum);
 
-  ac.thrust = engine_graph(*engine_file_);
+  const std::shared_ptr<const ThrustGraphModel> thrust = engine_graph(*engine_file_);
+  ac.propulsion = thrust;
   p.sls_thrust_per_engine_n = engine_file_->force_n(engine_file_->root().child("milthrust"));
 
-  auto aero = std::make_shared<ExpressionAero>(std::move(aero_graph_));
+  auto aero = std::make_shared<ExpressionAero>(std::move(aero_graph_), "JSBSim file " + f_.path().filename().string());
   ac.effectors.stabilizer = aero->reads(AeroVariable::kStabilizerRad);
 
   AircraftLimits& l = ac.limits;
@@ -578,7 +579,7 @@ Aircraft Importer::run() {
   if (!std::isfinite(l.alpha_max_rad)) l.alpha_max_rad = 30.0 * units::kDegToRad;
   // Mach and altitude: every table's breakpoints (aerodynamics and engine),
   // inside the atmosphere model's range.
-  std::vector<std::pair<std::string, std::pair<double, double>>> all(ac.thrust->ranges.begin(), ac.thrust->ranges.end());
+  std::vector<std::pair<std::string, std::pair<double, double>>> all(thrust->thrust().ranges.begin(), thrust->thrust().ranges.end());
   for (const auto& [name, r] : ranges) all.push_back({name, {r.lo, r.hi}});
   l.mach_min = 0.0;
   l.mach_max = std::numeric_limits<double>::infinity();
@@ -622,7 +623,7 @@ Aircraft Importer::run() {
   notes_.push_back(fmt::format("mass {:.1f} kg, Iyy {:.6g} kg m^2, cg {:.4f} m aft and {:.4f} m above the "
                                "structural origin",
                                mass.mass_kg, mass.iyy_kg_m2, mass.cg.x_m, mass.cg.z_m));
-  ac.expression_aero = std::move(aero);
+  ac.aero = std::move(aero);
   ac.import_notes = std::move(notes_);
   ac.data_dir = file_.string();
   return ac;

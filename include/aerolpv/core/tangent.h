@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
-// Internal to src/qlpv: a one-direction forward-mode dual number over any
-// base scalar T (double or an Eigen AutoDiffScalar), used to take the exact
-// derivative dCD/dq of the drag build-up inside a templated right-hand side
-// (qlpv_form_model.cc). Nesting it over an AD scalar gives the derivative of
+/// @file
+/// A one-direction forward-mode dual number over any base scalar T (double
+/// or an Eigen AutoDiffScalar), used to take the exact derivative dCD/dq of
+/// the drag build-up inside a templated right-hand side (the quasi-LPV form,
+/// qlpv/qlpv_form_model.h). One of the scalars every aerodynamic model is
+/// evaluated with (aero/aero_model.h). Nesting it over an AD scalar gives the derivative of
 // dCD/dq itself, so the eq. (31) model stays differentiable by AD.
 //
-// Only the operations the aero build-up (aero/aero_coefficients.h) and the
+// Only the operations the aerodynamic models (aero/aero_model.h) and the
 // table lookups (tables/table.h) use are defined. value_of() returns the
 // double value (segment selection by value, as for every scalar).
 #pragma once
 
 #include "aerolpv/core/scalar.h"
 
-namespace aerolpv::qlpv_internal {
+namespace aerolpv::ad {
 
 template <class T>
 struct Tangent {
@@ -174,4 +176,4 @@ Tangent<T> pow(const Tangent<T>& a, double p) {
   return {pow(a.v, p), p * pow(a.v, p - 1.0) * a.d};
 }
 
-}  // namespace aerolpv::qlpv_internal
+}  // namespace aerolpv::ad

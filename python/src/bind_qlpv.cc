@@ -271,6 +271,9 @@ void bind_qlpv(py::module_& m) {
       .def_readonly("points", &LpvGridSummary::points)
       .def_readonly("acceptable", &LpvGridSummary::acceptable)
       .def_readonly("converged", &LpvGridSummary::converged)
+      .def_readonly("outside_data", &LpvGridSummary::outside_data,
+                    "Grid points whose trim looks a table up outside its data.")
+      .def_readonly("first_outside_point", &LpvGridSummary::first_outside_point)
       .def_readonly("build_time_s", &LpvGridSummary::build_time_s)
       .def_readonly("message", &LpvGridSummary::message)
       .def("brief_report", &LpvGridSummary::BriefReport)

@@ -127,6 +127,13 @@ void bind_trim_result(py::module_& m) {
       .def_readonly("thrust_max_n", &TrimResult::thrust_max_n, "Maximum thrust per engine here, N.")
       .def_readonly("clamped_lookups", &TrimResult::clamped_lookups,
                     "Table lookups outside the data at the solution (> 0: extrapolated).")
+      .def_property_readonly(
+          "outside_data",
+          [](const TrimResult& r) -> py::object {
+            if (r.clamped_lookups <= 0) return py::none();
+            return json_to_dict(r.first_outside.to_json());
+          },
+          "The first lookup outside the data at the solution, {table, variable, value, lo, hi}, or None.")
       .def_readonly("message", &TrimResult::message)
       .def("brief_report", &TrimResult::BriefReport, "One line.")
       .def("full_report", &TrimResult::FullReport, "A multi-line table.")

@@ -8,10 +8,7 @@ void NonlinearModel::derivatives(double /*t_s*/, const StateVectord& x, const In
   ++diag.rhs_evaluations;
   LookupCounter counter;
   xdot = longitudinal_derivatives<double>(*aircraft_, options_, x, u, &counter);
-  if (counter.clamped > 0) {
-    if (diag.clamped_lookups == 0) diag.first_clamped_table = counter.first_table;
-    diag.clamped_lookups += counter.clamped;
-  }
+  diag.record_outside(counter.clamped, counter.first_table, counter.first);
 }
 
 }  // namespace aerolpv

@@ -61,14 +61,22 @@ nlohmann::json GriddedLpvModel::to_json() const {
 }
 
 std::string LpvGridSummary::BriefReport() const {
-  return fmt::format("gridded Jacobian LPV model: {} points, {} acceptable, {} converged, built in {:.3f} s",
-                     points, acceptable, converged, build_time_s);
+  std::string out = fmt::format("gridded Jacobian LPV model: {} points, {} acceptable, {} converged, built in {:.3f} s",
+                                points, acceptable, converged, build_time_s);
+  if (outside_data > 0) {
+    out += fmt::format("; {} points outside the data (first: {}, {})", outside_data, first_outside_point,
+                       first_outside.describe());
+  }
+  return out;
 }
 
 nlohmann::json LpvGridSummary::to_json() const {
   return {{"points", points},
           {"acceptable", acceptable},
           {"converged", converged},
+          {"outside_data", outside_data},
+          {"first_outside_point", first_outside_point.empty() ? nlohmann::json(nullptr) : nlohmann::json(first_outside_point)},
+          {"first_outside", first_outside.found() ? first_outside.to_json() : nlohmann::json(nullptr)},
           {"build_time_s", qlpv_internal::json_number(build_time_s)},
           {"message", message}};
 }
@@ -109,6 +117,9 @@ GriddedLpvModel build_gridded_lpv_model(const Aircraft& ac, const AeroOptions& a
   g.acceptable.assign(n, 0);
   g.converged.assign(n, 0);
   g.trim_message.assign(n, std::string());
+  int outside_data = 0;
+  std::string first_outside_point;
+  OutsideLookup first_outside;
   for (size_t k = 0; k < g.altitude_m.size(); ++k) {
     for (size_t j = 0; j < g.speed_m_s.size(); ++j) {
       std::optional<Input> warm;
@@ -126,6 +137,11 @@ GriddedLpvModel build_gridded_lpv_model(const Aircraft& ac, const AeroOptions& a
         g.xdot_eq[p] = jac.xdot;
         g.acceptable[p] = tr.acceptable ? 1 : 0;
         g.converged[p] = tr.converged ? 1 : 0;
+        if (tr.clamped_lookups > 0 && outside_data++ == 0) {
+          first_outside_point = fmt::format("alpha {:.4g} deg, V {:.6g} m/s, h {:.6g} m", g.alpha_rad[i] * units::kRadToDeg,
+                                            g.speed_m_s[j], g.altitude_m[k]);
+          first_outside = tr.first_outside;
+        }
         if (!tr.acceptable) {
           g.trim_message[p] = tr.converged && !tr.violations.empty() ? tr.violations.front().describe() : tr.message;
         }
@@ -136,6 +152,9 @@ GriddedLpvModel build_gridded_lpv_model(const Aircraft& ac, const AeroOptions& a
     summary->points = static_cast<int>(n);
     summary->acceptable = g.num_acceptable();
     summary->converged = g.num_converged();
+    summary->outside_data = outside_data;
+    summary->first_outside_point = first_outside_point;
+    summary->first_outside = first_outside;
     summary->build_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     summary->message = fmt::format("{} of {} grid points trim acceptably", summary->acceptable, n);
   }

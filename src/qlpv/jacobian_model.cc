@@ -37,12 +37,7 @@ void JacobianModel::derivatives(double t_s, const StateVectord& x, const InputVe
   const Linearization lin = linearization_at(z);
   const ModelJacobians& j = lin.jacobians;
   xdot = j.xdot + j.a * (x - lin.x_eq) + j.b * (u - lin.u_eq);
-  if (lin.trim.clamped_lookups > 0) {
-    LookupCounter c;
-    c.clamped = lin.trim.clamped_lookups;
-    c.first_table = "trim (extrapolated tables)";
-    qlpv_internal::record_clamps(c, diag);
-  }
+  qlpv_internal::record_trim_clamps(lin.trim, diag);
   if (lin.outside_data_range) {
     record_trim_failure(options_.retrim.policy, t_s, z,
                         "outside the model's data range (trimmed at the nearest point of the range)", diag);

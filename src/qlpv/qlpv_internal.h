@@ -13,6 +13,7 @@
 #include "aerolpv/model/dynamic_model.h"
 #include "aerolpv/model/state.h"
 #include "aerolpv/tables/table.h"
+#include "aerolpv/trim/trim.h"
 
 namespace aerolpv::qlpv_internal {
 
@@ -39,15 +40,21 @@ inline StateVectord state_of(const Eigen::Vector3d& z, const Eigen::Vector2d& w)
 
 /// Adds the clamped lookups of `counter` to `diag`.
 inline void record_clamps(const LookupCounter& counter, EvalDiagnostics& diag) {
-  if (counter.clamped <= 0) return;
-  if (diag.clamped_lookups == 0) diag.first_clamped_table = counter.first_table;
-  diag.clamped_lookups += counter.clamped;
+  diag.record_outside(counter.clamped, counter.first_table, counter.first);
+}
+
+/// Adds the clamped lookups of a trim (the model's own re-trim at its
+/// scheduling point) to `diag`, shown as "trim (extrapolated tables)" with
+/// the trim's first lookup outside the data in detail.
+inline void record_trim_clamps(const TrimResult& trim, EvalDiagnostics& diag) {
+  diag.record_outside(trim.clamped_lookups, "trim (extrapolated tables)", trim.first_outside);
 }
 
 /// Records one clamped lookup named `table` in `diag`.
 inline void record_clamp(const std::string& table, EvalDiagnostics& diag) {
-  if (diag.clamped_lookups == 0) diag.first_clamped_table = table;
-  ++diag.clamped_lookups;
+  OutsideLookup o;
+  o.table = table;
+  diag.record_outside(1, table, o);
 }
 
 using aerolpv::json_matrix;

@@ -70,12 +70,7 @@ void StateTransformationModel::derivatives(double t_s, const StateVectord& x, co
   xdot(S::kPitchRate) = w_dot(W::kPitchRate);
   xdot(S::kPitch) = w_dot(W::kPitch);
 
-  if (m.trim.trim.clamped_lookups > 0) {
-    LookupCounter c;
-    c.clamped = m.trim.trim.clamped_lookups;
-    c.first_table = "trim (extrapolated tables)";
-    qlpv_internal::record_clamps(c, diag);
-  }
+  qlpv_internal::record_trim_clamps(m.trim.trim, diag);
   if (m.outside_data_range) {
     record_trim_failure(options_.retrim.policy, t_s, z,
                         "outside the model's data range (trimmed at the nearest point of the range)", diag);

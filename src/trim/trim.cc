@@ -271,13 +271,18 @@ TrimResult trim_pull_up(const Aircraft& ac, const AeroOptions& aero, double spee
 }
 
 std::string TrimResult::BriefReport() const {
-  return fmt::format("{} trim {}: alpha {:.3f} deg, V {:.2f} m/s, h {:.1f} m, gamma {:.2f} deg, n {:.3f} "
+  std::string out = fmt::format("{} trim {}: alpha {:.3f} deg, V {:.2f} m/s, h {:.1f} m, gamma {:.2f} deg, n {:.3f} "
                      "-> elevator {:.4f} deg, stabilizer {:.4f} deg, thrust {:.1f} N/engine "
                      "(residual {:.2e} g, {} iterations)",
                      to_string(mode), acceptable ? "acceptable" : (converged ? "unacceptable" : "FAILED"),
                      state.alpha_rad * kRadToDeg, state.speed_m_s, state.altitude_m,
                      gamma_rad * kRadToDeg, load_factor, controls.elevator_rad * kRadToDeg,
                      controls.stabilizer_rad * kRadToDeg, controls.thrust_n, residual_norm, iterations);
+  if (clamped_lookups > 0) {
+    out += fmt::format("; outside the data ({} lookups held at a table end, first: {})", clamped_lookups,
+                       first_outside.describe());
+  }
+  return out;
 }
 
 std::string TrimResult::FullReport() const {
@@ -304,6 +309,7 @@ std::string TrimResult::FullReport() const {
   os << fmt::format("  iterations      {:12d}\n  starts          {:12d}\n", iterations, starts);
   if (clamped_lookups > 0) {
     os << fmt::format("  clamped lookups {:12d}  (tables held at their ends: extrapolated)\n", clamped_lookups);
+    if (first_outside.found()) os << "  outside data    " << first_outside.describe() << "\n";
   }
   for (const auto& v : violations) os << "  violation       " << v.describe() << "\n";
   return os.str();
@@ -329,6 +335,9 @@ nlohmann::json TrimResult::to_json() const {
   j["iterations"] = iterations;
   j["starts"] = starts;
   j["clamped_lookups"] = clamped_lookups;
+  // Only for a trim outside the data, so that the JSON of a trim inside it
+  // (every trim of the paper reproduction) keeps its fields.
+  if (clamped_lookups > 0) j["outside_data"] = first_outside.to_json();
   nlohmann::json v = nlohmann::json::array();
   for (const auto& x : violations) v.push_back(x.describe());
   j["violations"] = v;

@@ -247,6 +247,7 @@ TrimResult finish_result(const Aircraft& ac, const AeroOptions& aero, const Trim
     LookupCounter counter;
     (void)longitudinal_derivatives<double>(ac, aero, x, u, &counter);
     result.clamped_lookups = counter.clamped;
+    result.first_outside = counter.first;
   }
   check_trim_limits(ac, result);
   if (!with_message) return result;

@@ -200,8 +200,9 @@ void DesignJacobianModel::derivatives(double, const StateVectord& x, const Input
   const int iv = cv.lo, ih = ch.lo;
   const double tv = cv.t, th = ch.t;
   if (cv.outside || ch.outside) {
-    ++diag.clamped_lookups;
-    if (diag.first_clamped_table.empty()) diag.first_clamped_table = "design grid (speed, altitude)";
+    OutsideLookup o;
+    o.table = "design grid (speed, altitude)";
+    diag.record_outside(1, o.table, o);
   }
   const int nv = static_cast<int>(v_.size());
   StateMatrix A = StateMatrix::Zero();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "aerolpv/model/state.h"
+#include "aerolpv/tables/outside_lookup.h"
 
 namespace aerolpv {
 
@@ -19,10 +20,29 @@ struct EvalDiagnostics {
   long rhs_evaluations = 0;   ///< calls of DynamicModel::derivatives
   long clamped_lookups = 0;   ///< table lookups outside the data range (value held at the end)
   std::string first_clamped_table;  ///< name of the first table looked up outside its range
+  /// The first lookup outside the data in any evaluation (trial stages of
+  /// the integrator included), in detail.
+  OutsideLookup first_outside;
+  /// The first lookup outside the data of the latest evaluation that left
+  /// the data (the simulator reads it after each evaluation whose count grew).
+  OutsideLookup latest_outside;
   long trim_failures = 0;     ///< re-trims that did not give an acceptable trim
   double first_trim_failure_time_s = std::numeric_limits<double>::quiet_NaN();
   bool stop_requested = false;  ///< the model cannot go on (e.g. trim failed, policy = stop)
   std::string stop_message;     ///< why, with the time and the state
+
+  /// Adds `count` lookups outside the data of one evaluation: `table_name`
+  /// is what first_clamped_table shows, `first` the evaluation's first such
+  /// lookup in detail (LookupCounter::first). Nothing when count <= 0.
+  void record_outside(long count, const std::string& table_name, const OutsideLookup& first) {
+    if (count <= 0) return;
+    if (clamped_lookups == 0) {
+      first_clamped_table = table_name;
+      first_outside = first;
+    }
+    clamped_lookups += count;
+    latest_outside = first;
+  }
 };
 
 /// A continuous-time model `xdot = f(t, x, u)` on the aircraft's five states and

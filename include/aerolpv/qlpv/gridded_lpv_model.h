@@ -100,6 +100,13 @@ struct LpvGridSummary {
   int points = 0;
   int acceptable = 0;
   int converged = 0;
+  /// Grid points whose trim looks a table up outside its data (its
+  /// TrimResult::clamped_lookups > 0): the node's A, B are extrapolated.
+  int outside_data = 0;
+  /// The first of them: "alpha 2.29 deg, V 203 m/s, h 7000 m" ("" when none),
+  /// and its first lookup outside the data.
+  std::string first_outside_point;
+  OutsideLookup first_outside;
   double build_time_s = 0.0;
   std::string message;
   std::string BriefReport() const;

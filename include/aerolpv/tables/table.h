@@ -29,6 +29,7 @@
 
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/scalar.h"
+#include "aerolpv/tables/outside_lookup.h"
 
 namespace aerolpv {
 
@@ -60,14 +61,34 @@ struct BreakpointHit {
 /// whose argument sat on a breakpoint (within 1e-9 relative), which a
 /// linearisation reports. With AD scalars only arguments that vary (a
 /// non-zero derivative) are recorded; record from the AD evaluation.
+///
+/// The first lookup outside the data is kept in detail in `first` (table,
+/// variable, its value and the table's range on that axis); later ones are
+/// only counted, so a run that clamps often pays one out-of-line call each.
 struct LookupCounter {
   long clamped = 0;
   std::string first_table;  ///< name of the first table that clamped
+  OutsideLookup first;      ///< the first lookup outside the data, in detail
   bool record_breakpoints = false;
   std::vector<BreakpointHit> on_breakpoints;
 
+  /// One lookup of `table_name` outside its data: `axis` is the (first)
+  /// axis whose argument `value` lies outside its breakpoints.
+  [[gnu::noinline]] void record(const std::string& table_name, const std::string& axis_name,
+                                double value, double lo, double hi) {
+    if (clamped == 0) {
+      first_table = table_name;
+      first = {table_name, axis_name, value, lo, hi};
+    }
+    ++clamped;
+  }
+  /// One lookup outside the data known only by a name (a grid, a trim).
   [[gnu::noinline]] void record(const std::string& table_name) {
-    if (clamped == 0) first_table = table_name;
+    if (clamped == 0) {
+      first_table = table_name;
+      first = OutsideLookup{};
+      first.table = table_name;
+    }
     ++clamped;
   }
   [[gnu::noinline]] void record_breakpoint(const std::string& table_name, const std::string& axis_name,
@@ -104,6 +125,9 @@ struct Axis {
     const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), x);
     return {static_cast<int>(it - breakpoints.begin()) - 1, false, false};
   }
+
+  double lo() const { return breakpoints.front(); }
+  double hi() const { return breakpoints.back(); }
 
   /// Whether x sits on a breakpoint at which `method`'s derivative has a
   /// kink (within 1e-9 relative): any breakpoint for linear, the ends for
@@ -251,7 +275,7 @@ class Table1D {
                Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment s = x_.find(value_of(x));
     if (counter) {
-      if (s.below || s.above) counter->record(name_);
+      if (s.below || s.above) counter->record(name_, x_.name, value_of(x), x_.lo(), x_.hi());
       detail::note_kink(*counter, name_, x_, x, method);
     }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
@@ -297,7 +321,11 @@ class Table2D {
     const Axis::Segment sr = rows_.find(value_of(r));
     const Axis::Segment sc = cols_.find(value_of(c));
     if (counter) {
-      if (sr.below || sr.above || sc.below || sc.above) counter->record(name_);
+      if (sr.below || sr.above) {
+        counter->record(name_, rows_.name, value_of(r), rows_.lo(), rows_.hi());
+      } else if (sc.below || sc.above) {
+        counter->record(name_, cols_.name, value_of(c), cols_.lo(), cols_.hi());
+      }
       detail::note_kink(*counter, name_, rows_, r, method);
       detail::note_kink(*counter, name_, cols_, c, method);
     }

@@ -44,6 +44,7 @@
 #include "aerolpv/aircraft/aircraft.h"
 #include "aerolpv/core/error.h"  // InputError, thrown for invalid arguments
 #include "aerolpv/model/state.h"
+#include "aerolpv/tables/outside_lookup.h"
 
 namespace aerolpv {
 
@@ -148,6 +149,9 @@ struct TrimResult {
   /// Table lookups outside the data range at the solution (values held at the
   /// end of the table); > 0 means the trim extrapolates.
   long clamped_lookups = 0;
+  /// The first of those lookups: table, variable, value, range (found()
+  /// false when clamped_lookups == 0).
+  OutsideLookup first_outside;
   std::string message;         ///< what happened, one line
 
   std::string BriefReport() const;

@@ -100,7 +100,8 @@ class OptionFlags {
         if constexpr (std::is_same_v<F, Eigen::Vector3d>) {
           return;  // not offered (see above)
         } else if constexpr (std::is_same_v<F, bool>) {
-          o = app->add_option("--" + flag, *f.value, help + " (true/false)");
+          // A flag: `--name` sets it, `--name=false` clears it.
+          o = app->add_flag("--" + flag, *f.value, help);
         } else if constexpr (NamedEnum<F>) {
           // By name (CLI11 cannot assign an enum class directly).
           F* target = f.value;

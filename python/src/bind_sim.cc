@@ -229,8 +229,21 @@ void bind_sim(py::module_& m) {
       "What happened in a simulation (sim/simulator.h). str() brief, repr() full report.")
       .def_property_readonly("status", [](const SimulationSummary& s) { return std::string(to_string(s.status)); },
                              "'completed', 'stopped_by_model', 'step_size_collapse', "
-                             "'non_finite_state' or 'interrupted'.")
-      .def_property_readonly("completed", &SimulationSummary::completed)
+                             "'non_finite_state', 'interrupted', 'completed_outside_data' or 'left_data'.")
+      .def_property_readonly("completed", &SimulationSummary::completed,
+                             "True when the run reached its end (status 'completed' or 'completed_outside_data').")
+      .def_property_readonly("left_data", &SimulationSummary::left_data,
+                             "True when the state left the data of a table (see data_exit).")
+      .def_property_readonly(
+          "data_exit",
+          [](const SimulationSummary& s) -> py::object {
+            if (!s.left_data()) return py::none();
+            return json_to_dict(s.to_json()["left_data"]);
+          },
+          "Where the state first left the data: a dict {table, variable, value, lo, hi, time_s, "
+          "inside_time_s} (the first accepted state outside, and the accepted state before it), or None.")
+      .def_property_readonly("data_exit_report", &SimulationSummary::DataExitReport,
+                             "'left the data of table ... at t = ... s: ...', or '' when it never left.")
       .def_readonly("message", &SimulationSummary::message)
       .def_readonly("model_name", &SimulationSummary::model_name)
       .def_readonly("final_time_s", &SimulationSummary::final_time_s)

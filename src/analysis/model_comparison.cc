@@ -47,6 +47,8 @@ ModelRun simulate_into(ModelRun run, const DynamicModel& model, const StateVecto
 ModelRunStatus model_run_status(SimulationStatus status) {
   switch (status) {
     case SimulationStatus::kCompleted: return ModelRunStatus::kCompleted;
+    case SimulationStatus::kCompletedOutsideData: return ModelRunStatus::kCompleted;
+    case SimulationStatus::kLeftData: return ModelRunStatus::kLeftData;
     case SimulationStatus::kStoppedByModel: return ModelRunStatus::kStoppedByModel;
     case SimulationStatus::kStepSizeCollapse: return ModelRunStatus::kStepSizeCollapse;
     case SimulationStatus::kNonFiniteState: return ModelRunStatus::kNonFiniteState;
@@ -83,10 +85,11 @@ nlohmann::json ModelRun::to_json() const {
                                                              : nlohmann::json(s.first_clamped_table);
     j["trim_failures"] = s.trim_failures;
     j["first_trim_failure_time_s"] = json_number_or_null(s.first_trim_failure_time_s);
+    j["left_data"] = s.to_json()["left_data"];
     j["final_state"] = result.states.empty() ? nlohmann::json(nullptr) : state_display_json(result.states.back());
   } else {
     for (const char* k : {"final_time_s", "samples", "rhs_evaluations", "trim_failures",
-                          "first_trim_failure_time_s", "final_state"}) {
+                          "first_trim_failure_time_s", "left_data", "final_state"}) {
       j[k] = nullptr;
     }
   }
@@ -231,6 +234,9 @@ std::string ComparisonResult::Table() const {
   }
   for (const ComparisonRow& r : rows) {
     if (!r.run.completed()) os << fmt::format("  {}: {}\n", r.run.label, r.run.message);
+    if (r.run.simulated && r.run.result.summary.left_data() && r.run.status != ModelRunStatus::kLeftData) {
+      os << fmt::format("  {}: {}\n", r.run.label, r.run.result.summary.DataExitReport());
+    }
     if (r.run.simulated && r.run.result.summary.trim_failures > 0) {
       os << fmt::format("  {}: {} failed trims (criterion: outside the acceptable trim map), the first at t = {} s\n",
                         r.run.label, r.run.result.summary.trim_failures,

@@ -72,6 +72,7 @@ nlohmann::json TrimmedSimulation::summary_json() const {
   j["clamped_lookups"] = s.clamped_lookups;
   j["first_clamped_table"] =
       s.first_clamped_table.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.first_clamped_table);
+  j["left_data"] = s.to_json()["left_data"];
   j["trim_failures"] = s.trim_failures;
   j["first_trim_failure_time_s"] = json_number(s.first_trim_failure_time_s);
   j["trim"] = trim.to_json();

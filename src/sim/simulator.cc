@@ -78,6 +78,43 @@ struct Outcome {
   long segments = 0;
 };
 
+// Where the state first left the data. Every accepted state is evaluated by
+// the model: a step's last right-hand-side call is at the step's end (DOPRI5's
+// FSAL stage, RK4's first stage of the next step), a segment's first at its
+// start. So the state left the data at the first accepted state whose
+// evaluation looked a table up outside its data, and was inside at the
+// accepted state before it. Trial stages and rejected steps are not states
+// of the solution; they are only counted. No extra evaluations are made (a
+// re-trimming model's warm start would see them).
+struct DataExitWatch {
+  long before = 0;             // diag.clamped_lookups before the latest call
+  bool last_call_left = false;  // the latest call looked a table up outside its data
+  bool found = false;
+  double time_s = 0.0;
+  double inside_time_s = 0.0;
+  OutsideLookup what;
+
+  // Notes, at the accepted state at t (after `inside_s`), whether the latest call left the data.
+  bool check(double t, double inside_s, const EvalDiagnostics& diag) {
+    if (found || !last_call_left) return false;
+    found = true;
+    time_s = t;
+    inside_time_s = inside_s;
+    what = diag.latest_outside;
+    // A model that counts without record_outside: the name it gave, if any.
+    if (!what.found()) what.table = diag.first_clamped_table.empty() ? "(unnamed)" : diag.first_clamped_table;
+    return true;
+  }
+};
+
+std::string describe_exit(const OutsideLookup& what, double t, double inside_s) {
+  std::string out = fmt::format("left the data of table {} at t = {:.6g} s", what.table, t);
+  if (inside_s < t) out += fmt::format(" (inside at t = {:.6g} s)", inside_s);
+  const std::string var = what.describe_variable();
+  if (!var.empty()) out += ": " + var;
+  return out;
+}
+
 // The segment loop, shared by both steppers (duck-typed: Initialize, Step,
 // DenseOutput, t, y, dydt, counters).
 template <class Stepper, class Classify>
@@ -85,7 +122,8 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
                      const StateVectord& x0, const InputVectord& u_trim,
                      const InputSignals& signals, const std::vector<double>& boundaries,
                      const std::vector<double>& samples, const std::atomic<bool>* cancel,
-                     EvalDiagnostics& diag, SimulationResult& result) {
+                     bool stop_on_leaving_data, EvalDiagnostics& diag, DataExitWatch& exit,
+                     SimulationResult& result) {
   Outcome out;
   const bool piecewise_constant = signals.piecewise_constant();
   std::size_t k = 0;
@@ -101,6 +139,11 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
   };
   const auto cancelled = [cancel]() {
     return cancel != nullptr && cancel->load(std::memory_order_relaxed);
+  };
+  const auto left_data = [&](double t) {
+    out.status = SimulationStatus::kLeftData;
+    out.message = describe_exit(exit.what, exit.time_s, exit.inside_time_s);
+    out.final_time_s = t;
   };
 
   StateVectord x = x0;
@@ -121,6 +164,7 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
 
     // Within [ta, tb] the model sees this segment's input, also at tb.
     auto rhs = [&](double t, const StateVectord& xs, StateVectord& xdot) {
+      exit.before = diag.clamped_lookups;
       if (piecewise_constant) {
         model.derivatives(t, xs, u_seg, xdot, diag);
       } else {
@@ -128,9 +172,22 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
                                                    : signals.increment_left_of(t));
         model.derivatives(t, xs, u, xdot, diag);
       }
+      exit.last_call_left = diag.clamped_lookups > exit.before;
+    };
+    // Initialize's first call is at the segment's start, (ta, x): capture it.
+    bool first_call = true, start_left = false;
+    auto rhs_start = [&](double t, const StateVectord& xs, StateVectord& xdot) {
+      rhs(t, xs, xdot);
+      if (first_call) start_left = exit.last_call_left;
+      first_call = false;
     };
     ++out.segments;
-    stepper.Initialize(rhs, ta, x, tb);
+    stepper.Initialize(rhs_start, ta, x, tb);
+    exit.last_call_left = start_left;
+    if (exit.check(ta, ta, diag) && stop_on_leaving_data) {
+      left_data(ta);
+      return out;
+    }
     if (diag.stop_requested) {
       out.status = SimulationStatus::kStoppedByModel;
       out.message = stop_message(ta);
@@ -168,6 +225,7 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
         }
         return out;
       }
+      const bool stop_here = exit.check(stepper.t(), t_good, diag) && stop_on_leaving_data;
       t_good = stepper.t();
       // Samples inside this step; a sample at tb belongs to the next segment
       // (right-side input) unless this is the last one.
@@ -183,6 +241,10 @@ Outcome run_segments(Stepper& stepper, Classify classify, const DynamicModel& mo
         } else {
           record(ts, stepper.DenseOutput(ts), u);
         }
+      }
+      if (stop_here) {
+        left_data(t_good);
+        return out;
       }
       if (cancelled()) {
         out.status = SimulationStatus::kInterrupted;
@@ -247,6 +309,7 @@ SimulationResult simulate(const DynamicModel& model, const StateVectord& x0,
   result.inputs.reserve(samples.size());
 
   EvalDiagnostics diag;
+  DataExitWatch exit;
   Outcome outcome;
   if (options.integrator == IntegratorKind::kDopri5) {
     Dopri5Options dopts;
@@ -271,7 +334,8 @@ SimulationResult simulate(const DynamicModel& model, const StateVectord& x0,
           }
           return SimulationStatus::kStepSizeCollapse;
         },
-        model, x0, u_trim, signals, boundaries, samples, cancel, diag, result);
+        model, x0, u_trim, signals, boundaries, samples, cancel, options.stop_on_leaving_data, diag, exit,
+        result);
     copy_counters(stepper.counters(), summary);
   } else {
     Rk4Options ropts;
@@ -283,10 +347,20 @@ SimulationResult simulate(const DynamicModel& model, const StateVectord& x0,
           return s == Rk4Status::kOk ? SimulationStatus::kCompleted
                                      : SimulationStatus::kNonFiniteState;
         },
-        model, x0, u_trim, signals, boundaries, samples, cancel, diag, result);
+        model, x0, u_trim, signals, boundaries, samples, cancel, options.stop_on_leaving_data, diag, exit,
+        result);
     copy_counters(stepper.counters(), summary);
   }
 
+  if (exit.found) {
+    summary.data_exit = exit.what;
+    summary.data_exit_time_s = exit.time_s;
+    summary.data_exit_inside_time_s = exit.inside_time_s;
+    if (outcome.status == SimulationStatus::kCompleted) {
+      // The message stays "simulated T s" (the exit is in DataExitReport).
+      outcome.status = SimulationStatus::kCompletedOutsideData;
+    }
+  }
   summary.status = outcome.status;
   summary.message = outcome.message;
   summary.final_time_s = outcome.final_time_s;
@@ -312,8 +386,17 @@ std::string SimulationSummary::BriefReport() const {
       rhs_evaluations);
   if (clamped_lookups > 0) out += fmt::format(", {} clamped lookups", clamped_lookups);
   if (trim_failures > 0) out += fmt::format(", {} trim failures", trim_failures);
-  if (!completed()) out += fmt::format(": {}", message);
+  if (!completed()) {
+    out += fmt::format(": {}", message);
+    if (left_data() && status != SimulationStatus::kLeftData) out += "; " + DataExitReport();
+  } else if (left_data()) {
+    out += ": " + DataExitReport();
+  }
   return out;
+}
+
+std::string SimulationSummary::DataExitReport() const {
+  return left_data() ? describe_exit(data_exit, data_exit_time_s, data_exit_inside_time_s) : std::string();
 }
 
 std::string SimulationSummary::FullReport() const {
@@ -343,6 +426,8 @@ std::string SimulationSummary::FullReport() const {
       clamped_lookups > 0 ? fmt::format("{} (first: {})", clamped_lookups,
                                         first_clamped_table.empty() ? "?" : first_clamped_table)
                           : std::string("0"));
+  row("left the data", left_data() ? DataExitReport().substr(std::string_view("left the data ").size())
+                                   : std::string("no (every accepted state inside the data)"));
   row("trim failures",
       trim_failures > 0
           ? fmt::format("{} (first at {})", trim_failures, format_or_none(first_trim_failure_time_s, "s"))
@@ -364,7 +449,8 @@ nlohmann::json SimulationSummary::to_json() const {
                   {"atol", json_number(options.atol)},
                   {"max_step_s", json_number(options.max_step_s)},
                   {"min_step_s", json_number(options.min_step_s)},
-                  {"fixed_step_s", json_number(options.fixed_step_s)}};
+                  {"fixed_step_s", json_number(options.fixed_step_s)},
+                  {"stop_on_leaving_data", options.stop_on_leaving_data}};
   j["final_time_s"] = json_number(final_time_s);
   j["output_samples"] = output_samples;
   j["segments"] = segments;
@@ -376,6 +462,14 @@ nlohmann::json SimulationSummary::to_json() const {
   j["clamped_lookups"] = clamped_lookups;
   j["first_clamped_table"] =
       first_clamped_table.empty() ? nlohmann::json(nullptr) : nlohmann::json(first_clamped_table);
+  if (left_data()) {
+    nlohmann::json e = data_exit.to_json();
+    e["time_s"] = json_number(data_exit_time_s);
+    e["inside_time_s"] = json_number(data_exit_inside_time_s);
+    j["left_data"] = e;
+  } else {
+    j["left_data"] = nullptr;
+  }
   j["trim_failures"] = trim_failures;
   j["first_trim_failure_time_s"] = json_number(first_trim_failure_time_s);
   j["wall_time_s"] = json_number(wall_time_s);

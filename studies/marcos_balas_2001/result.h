@@ -61,16 +61,18 @@ enum class RunOutcome {
   kFailed,       ///< the simulation threw, or could not start
   kSkipped,      ///< a table row whose run was not selected
   kNotRun,       ///< a figure series without a run
+  kLeftData,     ///< stopped where the state left the data (never in the reproduction: no stop option)
 };
 
 template <>
 struct EnumNames<RunOutcome> {
   static constexpr std::string_view kWhat = "run outcome";
-  static constexpr std::array<std::pair<RunOutcome, std::string_view>, 9> kNames{{
+  static constexpr std::array<std::pair<RunOutcome, std::string_view>, 10> kNames{{
       {RunOutcome::kCompleted, "completed"}, {RunOutcome::kStoppedByModel, "stopped_by_model"},
       {RunOutcome::kStepSizeCollapse, "step_size_collapse"}, {RunOutcome::kNonFiniteState, "non_finite_state"},
       {RunOutcome::kInterrupted, "interrupted"}, {RunOutcome::kNotBuilt, "build_failed"},
-      {RunOutcome::kFailed, "failed"}, {RunOutcome::kSkipped, "skipped"}, {RunOutcome::kNotRun, "not run"}}};
+      {RunOutcome::kFailed, "failed"}, {RunOutcome::kSkipped, "skipped"}, {RunOutcome::kNotRun, "not run"},
+      {RunOutcome::kLeftData, "left_data"}}};
 };
 std::string_view to_string(RunOutcome outcome);
 /// The outcome of `run` (its ModelRun::status, by name).

@@ -131,6 +131,10 @@ nlohmann::json runs_json(const ReproductionResult& R) {
   nlohmann::json runs_j = nlohmann::json::object();
   for (const auto& [key, r] : R.runs) {
     nlohmann::json rj = r.run.to_json();
+    // results.json keeps its schema: where a run left the data is not (yet)
+    // one of the reproduction's records (four strong-doublet runs leave it;
+    // docs/validation.md, "Validity").
+    rj.erase("left_data");
     rj["deflection"] = r.deflection;
     rj["csv"] = r.run.simulated ? nlohmann::json("data/" + r.file_tag + ".csv") : nlohmann::json(nullptr);
     runs_j[key] = rj;

@@ -39,23 +39,28 @@ namespace aerolpv {
 
 /// How one model run ended: its simulation's status, or why there is none.
 enum class ModelRunStatus {
-  kCompleted,         ///< SimulationStatus::kCompleted
+  /// SimulationStatus::kCompleted or kCompletedOutsideData: the run reached
+  /// its end (whether the state left the data is in the run's "left_data").
+  /// One value for both, so that the paper reproduction's records keep their
+  /// status; the simulation summary itself tells them apart.
+  kCompleted,
   kStoppedByModel,    ///< SimulationStatus::kStoppedByModel
   kStepSizeCollapse,  ///< SimulationStatus::kStepSizeCollapse
   kNonFiniteState,    ///< SimulationStatus::kNonFiniteState
   kInterrupted,       ///< SimulationStatus::kInterrupted
   kBuildFailed,       ///< the model could not be built
   kFailed,            ///< the simulation threw (or could not start)
+  kLeftData,          ///< SimulationStatus::kLeftData (stopped where the state left the data)
 };
 
 template <>
 struct EnumNames<ModelRunStatus> {
   static constexpr std::string_view kWhat = "run status";
-  static constexpr std::array<std::pair<ModelRunStatus, std::string_view>, 7> kNames{{
+  static constexpr std::array<std::pair<ModelRunStatus, std::string_view>, 8> kNames{{
       {ModelRunStatus::kCompleted, "completed"}, {ModelRunStatus::kStoppedByModel, "stopped_by_model"},
       {ModelRunStatus::kStepSizeCollapse, "step_size_collapse"}, {ModelRunStatus::kNonFiniteState, "non_finite_state"},
       {ModelRunStatus::kInterrupted, "interrupted"}, {ModelRunStatus::kBuildFailed, "build_failed"},
-      {ModelRunStatus::kFailed, "failed"}}};
+      {ModelRunStatus::kFailed, "failed"}, {ModelRunStatus::kLeftData, "left_data"}}};
 };
 
 /// The run status of a simulation that returned (same names as SimulationStatus).
@@ -77,7 +82,8 @@ struct ModelRun {
   /// True when simulated to the end.
   bool completed() const { return simulated && result.summary.completed(); }
   /// The deterministic part as JSON (status, message, summary counters, final
-  /// state in user units); no wall times (see timing_json()).
+  /// state in user units, "left_data" as in SimulationSummary::to_json); no
+  /// wall times (see timing_json()).
   nlohmann::json to_json() const;
   /// Build and simulation wall times.
   nlohmann::json timing_json() const;

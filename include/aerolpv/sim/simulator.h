@@ -51,7 +51,7 @@ IntegratorKind parse_integrator_kind(std::string_view name);
 /// Settings of `simulate`. The fields, their units and ranges are described
 /// once, in Serialize (core/options_schema.h): the CLI flags (`--duration`,
 /// `--rate`, `--integrator`, `--rtol`, `--atol`, `--max-step`, `--min-step`,
-/// `--step`), the Python class `aerolpv.SimulationOptions` and JSON come from it.
+/// `--step`, `--stop-on-leaving-data`), the Python class `aerolpv.SimulationOptions` and JSON come from it.
 struct SimulationOptions {
   IntegratorKind integrator = IntegratorKind::kDopri5;
   /// Simulated time, s.
@@ -73,6 +73,10 @@ struct SimulationOptions {
   double min_step_s = 1e-10;
   /// Nominal RK4 step, s (at most 1e9 steps per run).
   double fixed_step_s = 0.01;
+  /// End the run (SimulationStatus::kLeftData) at the first accepted state
+  /// at which a table is looked up outside its data. Off: the run goes on
+  /// with the tables held at their ends (kCompletedOutsideData at the end).
+  bool stop_on_leaving_data = false;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -90,6 +94,8 @@ struct SimulationOptions {
                  .described("smallest DOPRI5 step (below it the run ends: step_size_collapse)"));
     a->Visit(field("fixed_step_s", &fixed_step_s).above(0).at_most(1e6).in_unit("s").on_command_line("step")
                  .described("RK4 step"));
+    a->Visit(field("stop_on_leaving_data", &stop_on_leaving_data)
+                 .described("end the run where the state first leaves the data of a table (status left_data)"));
   }
 
   /// Checks each field's range (naming it: `SimulationOptions.rtol = 0 is
@@ -101,23 +107,31 @@ struct SimulationOptions {
 
 /// How a simulation ended.
 enum class SimulationStatus {
-  kCompleted,         ///< reached duration_s
+  kCompleted,         ///< reached duration_s, every accepted state inside the data
   kStoppedByModel,    ///< the model set EvalDiagnostics::stop_requested
   kStepSizeCollapse,  ///< DOPRI5 needed a step below min_step_s
   kNonFiniteState,    ///< the state or its derivative became NaN/inf
   kInterrupted,       ///< the cancel flag was set
+  /// Reached duration_s, but the state left the data of a table on the way
+  /// (SimulationSummary::data_exit): the values after it are extrapolated.
+  kCompletedOutsideData,
+  /// Ended where the state left the data (SimulationOptions::stop_on_leaving_data).
+  kLeftData,
 };
 
 template <>
 struct EnumNames<SimulationStatus> {
   static constexpr std::string_view kWhat = "simulation status";
-  static constexpr std::array<std::pair<SimulationStatus, std::string_view>, 5> kNames{{
+  static constexpr std::array<std::pair<SimulationStatus, std::string_view>, 7> kNames{{
       {SimulationStatus::kCompleted, "completed"}, {SimulationStatus::kStoppedByModel, "stopped_by_model"},
       {SimulationStatus::kStepSizeCollapse, "step_size_collapse"},
-      {SimulationStatus::kNonFiniteState, "non_finite_state"}, {SimulationStatus::kInterrupted, "interrupted"}}};
+      {SimulationStatus::kNonFiniteState, "non_finite_state"}, {SimulationStatus::kInterrupted, "interrupted"},
+      {SimulationStatus::kCompletedOutsideData, "completed_outside_data"},
+      {SimulationStatus::kLeftData, "left_data"}}};
 };
 
-/// `completed`, `stopped_by_model`, `step_size_collapse`, `non_finite_state`, `interrupted`.
+/// `completed`, `stopped_by_model`, `step_size_collapse`, `non_finite_state`,
+/// `interrupted`, `completed_outside_data`, `left_data`.
 std::string_view to_string(SimulationStatus status);
 
 /// What happened in a simulation (Ceres-style summary).
@@ -137,8 +151,21 @@ struct SimulationSummary {
   double min_step_s = 0.0;     ///< smallest accepted step, s (0 when no step was made)
   double max_step_s = 0.0;     ///< largest accepted step, s (0 when no step was made)
 
-  long clamped_lookups = 0;         ///< from EvalDiagnostics
+  long clamped_lookups = 0;         ///< from EvalDiagnostics (trial stages included)
   std::string first_clamped_table;  ///< from EvalDiagnostics (empty: none)
+  /// Where the state first left the data: the first lookup outside the data
+  /// in the model evaluation at the first accepted state (a step's end, or
+  /// a segment's start) that has one. Found() false when every accepted
+  /// state is inside (lookups of rejected steps or of a step's trial stages
+  /// alone are only counted in clamped_lookups).
+  OutsideLookup data_exit;
+  /// The time of that accepted state, s; NaN when the state never left.
+  double data_exit_time_s = std::numeric_limits<double>::quiet_NaN();
+  /// The accepted state before it, which was inside the data, s (the state
+  /// left the data in (data_exit_inside_time_s, data_exit_time_s]; equal to
+  /// data_exit_time_s when it left at a segment's start, i.e. by an input
+  /// step, or at t = 0); NaN when the state never left.
+  double data_exit_inside_time_s = std::numeric_limits<double>::quiet_NaN();
   long trim_failures = 0;           ///< from EvalDiagnostics
   /// Time of the first trim failure, s; NaN when there was none (reported as
   /// "none" / JSON null, never as NaN).
@@ -146,15 +173,26 @@ struct SimulationSummary {
 
   double wall_time_s = 0.0;  ///< elapsed real time of simulate(), s
 
-  /// True when status == kCompleted.
-  bool completed() const { return status == SimulationStatus::kCompleted; }
+  /// True when the run reached duration_s: kCompleted, or
+  /// kCompletedOutsideData (see left_data()).
+  bool completed() const {
+    return status == SimulationStatus::kCompleted || status == SimulationStatus::kCompletedOutsideData;
+  }
+  /// True when the state left the data of a table (data_exit is set),
+  /// whatever the status.
+  bool left_data() const { return data_exit.found(); }
+  /// `left the data of table cm_basic at t = 12.3 s (inside at t = 12.2 s):
+  /// alpha_w_deg = 24.1 outside [-4, 24]`; "" when the state never left.
+  std::string DataExitReport() const;
   /// One line: status, time reached, samples, steps, rhs evaluations.
   std::string BriefReport() const;
   /// Multi-line table of every field.
   std::string FullReport() const;
   /// Every field as JSON: the options under "options", the step sizes used
-  /// as "min_step_used_s" / "max_step_used_s"; non-finite numbers, empty
-  /// names and step sizes of a run without steps are null (never NaN).
+  /// as "min_step_used_s" / "max_step_used_s", the exit from the data as
+  /// "left_data" ({"table", "variable", "value", "lo", "hi", "time_s",
+  /// "inside_time_s"}, null when the state never left); non-finite numbers,
+  /// empty names and step sizes of a run without steps are null (never NaN).
   nlohmann::json to_json() const;
 };
 

@@ -72,8 +72,33 @@ struct LookupCounter {
   bool record_breakpoints = false;
   std::vector<BreakpointHit> on_breakpoints;
 
-  /// One lookup of `table_name` outside its data: `axis` is the (first)
-  /// axis whose argument `value` lies outside its breakpoints.
+  /// One lookup of a Table1D / Table2D / Table3D outside its data, at its
+  /// argument(s). Out of line and with few arguments, so that a lookup's
+  /// inlined code stays as small as before the first record existed
+  /// (templates only so that the tables can be declared after the counter).
+  template <class Table>
+  [[gnu::noinline]] void record_1d(const Table& table, double x) {
+    const auto& a = table.x_axis();
+    record(table.name(), a.name, x, a.lo(), a.hi());
+  }
+  template <class Table>
+  [[gnu::noinline]] void record_2d(const Table& table, double r, double c) {
+    // The first axis outside: the rows, else the columns.
+    const auto& rows = table.row_axis();
+    const auto& cols = table.col_axis();
+    if (r < rows.lo() || r > rows.hi()) {
+      record(table.name(), rows.name, r, rows.lo(), rows.hi());
+    } else {
+      record(table.name(), cols.name, c, cols.lo(), cols.hi());
+    }
+  }
+  template <class Table>
+  [[gnu::noinline]] void record_3d(const Table& table, double s) {
+    const auto& a = table.layer_axis();
+    record(table.name(), a.name, s, a.lo(), a.hi());
+  }
+  /// One lookup of `table_name` outside its data: `axis_name` is the (first)
+  /// axis whose argument `value` lies outside its breakpoints [lo, hi].
   [[gnu::noinline]] void record(const std::string& table_name, const std::string& axis_name,
                                 double value, double lo, double hi) {
     if (clamped == 0) {
@@ -275,7 +300,7 @@ class Table1D {
                Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment s = x_.find(value_of(x));
     if (counter) {
-      if (s.below || s.above) counter->record(name_, x_.name, value_of(x), x_.lo(), x_.hi());
+      if (s.below || s.above) counter->record_1d(*this, value_of(x));
       detail::note_kink(*counter, name_, x_, x, method);
     }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
@@ -321,11 +346,7 @@ class Table2D {
     const Axis::Segment sr = rows_.find(value_of(r));
     const Axis::Segment sc = cols_.find(value_of(c));
     if (counter) {
-      if (sr.below || sr.above) {
-        counter->record(name_, rows_.name, value_of(r), rows_.lo(), rows_.hi());
-      } else if (sc.below || sc.above) {
-        counter->record(name_, cols_.name, value_of(c), cols_.lo(), cols_.hi());
-      }
+      if (sr.below || sr.above || sc.below || sc.above) counter->record_2d(*this, value_of(r), value_of(c));
       detail::note_kink(*counter, name_, rows_, r, method);
       detail::note_kink(*counter, name_, cols_, c, method);
     }

@@ -33,7 +33,7 @@ class Table3D {
                Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment ss = s_.find(value_of(s));
     if (counter) {
-      if (ss.below || ss.above) counter->record(name_, s_.name, value_of(s), s_.lo(), s_.hi());
+      if (ss.below || ss.above) counter->record_3d(*this, value_of(s));
       detail::note_kink(*counter, name_, s_, s, method);
     }
     if (layers_.size() == 1) return layers_[0](r, c, counter, method);

@@ -93,6 +93,8 @@ row "input CSV that is a FIFO" x.csv simulate $P --input elevator=csv:series_fif
 row "absurd input (DOPRI5)" x.csv simulate $P --input thrust=step:1:1e300 --duration 10 --out x.csv
 row "absurd input (RK4)" x.csv simulate $P --input thrust=step:1:1e300 --integrator rk4 --duration 10 --out x.csv
 row "lookups outside the data" x.csv simulate $P --input elevator=step:1:-20 --duration 60 --out x.csv
+row "the state leaves the data (issue 23)" x.csv simulate $P --input stabilizer=step:1:-20 --duration 600 --out x.csv
+row "the state leaves the data, --stop-on-leaving-data" x.csv simulate $P --input stabilizer=step:1:-20 --duration 600 --stop-on-leaving-data --out x.csv
 row "re-trim fails along the run (default: continue)" x.csv simulate $P --model jacobian --input elevator=step:1:-20 --duration 60 --out x.csv
 row "re-trim fails along the run, --on-trim-failure stop" x.csv simulate $P --model jacobian --on-trim-failure stop --input elevator=step:1:-20 --duration 60 --out x.csv
 row "unknown model" x.csv simulate $P --model lpv --out x.csv

@@ -165,7 +165,7 @@ def test_cli_lpv_norm_of_a_stable_737_grid_is_certified(tmp_path):
     out = tmp_path / "grid.json"
     r = run_cli("export", "--aircraft", str(DATA / "737" / "737.xml"), "--model", "jacobian-grid",
                 "--jacobian-grid-alpha-deg", "3,4", "--jacobian-grid-speed-m-s", "200,220",
-                "--jacobian-grid-altitude-m", "6000,7000", "--insert-trim-point", "false", "--out", str(out))
+                "--jacobian-grid-altitude-m", "6000,7000", "--insert-trim-point=false", "--out", str(out))
     assert r.returncode == 0, r.stderr
     e = json.loads(out.read_text())
     a = np.asarray(e["A"], dtype=float).reshape(-1, 5, 5)

@@ -29,6 +29,7 @@
 
 #include "aerolpv/core/enum_names.h"
 #include "aerolpv/core/scalar.h"
+#include "aerolpv/tables/outside_lookup.h"
 
 namespace aerolpv {
 
@@ -60,14 +61,59 @@ struct BreakpointHit {
 /// whose argument sat on a breakpoint (within 1e-9 relative), which a
 /// linearisation reports. With AD scalars only arguments that vary (a
 /// non-zero derivative) are recorded; record from the AD evaluation.
+///
+/// The first lookup outside the data is kept in detail in `first` (table,
+/// variable, its value and the table's range on that axis); later ones are
+/// only counted, so a run that clamps often pays one out-of-line call each.
 struct LookupCounter {
   long clamped = 0;
   std::string first_table;  ///< name of the first table that clamped
+  OutsideLookup first;      ///< the first lookup outside the data, in detail
   bool record_breakpoints = false;
   std::vector<BreakpointHit> on_breakpoints;
 
+  /// One lookup of a Table1D / Table2D / Table3D outside its data, at its
+  /// argument(s). Out of line and with few arguments, so that a lookup's
+  /// inlined code stays as small as before the first record existed
+  /// (templates only so that the tables can be declared after the counter).
+  template <class Table>
+  [[gnu::noinline]] void record_1d(const Table& table, double x) {
+    const auto& a = table.x_axis();
+    record(table.name(), a.name, x, a.lo(), a.hi());
+  }
+  template <class Table>
+  [[gnu::noinline]] void record_2d(const Table& table, double r, double c) {
+    // The first axis outside: the rows, else the columns.
+    const auto& rows = table.row_axis();
+    const auto& cols = table.col_axis();
+    if (r < rows.lo() || r > rows.hi()) {
+      record(table.name(), rows.name, r, rows.lo(), rows.hi());
+    } else {
+      record(table.name(), cols.name, c, cols.lo(), cols.hi());
+    }
+  }
+  template <class Table>
+  [[gnu::noinline]] void record_3d(const Table& table, double s) {
+    const auto& a = table.layer_axis();
+    record(table.name(), a.name, s, a.lo(), a.hi());
+  }
+  /// One lookup of `table_name` outside its data: `axis_name` is the (first)
+  /// axis whose argument `value` lies outside its breakpoints [lo, hi].
+  [[gnu::noinline]] void record(const std::string& table_name, const std::string& axis_name,
+                                double value, double lo, double hi) {
+    if (clamped == 0) {
+      first_table = table_name;
+      first = {table_name, axis_name, value, lo, hi};
+    }
+    ++clamped;
+  }
+  /// One lookup outside the data known only by a name (a grid, a trim).
   [[gnu::noinline]] void record(const std::string& table_name) {
-    if (clamped == 0) first_table = table_name;
+    if (clamped == 0) {
+      first_table = table_name;
+      first = OutsideLookup{};
+      first.table = table_name;
+    }
     ++clamped;
   }
   [[gnu::noinline]] void record_breakpoint(const std::string& table_name, const std::string& axis_name,
@@ -104,6 +150,9 @@ struct Axis {
     const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), x);
     return {static_cast<int>(it - breakpoints.begin()) - 1, false, false};
   }
+
+  double lo() const { return breakpoints.front(); }
+  double hi() const { return breakpoints.back(); }
 
   /// Whether x sits on a breakpoint at which `method`'s derivative has a
   /// kink (within 1e-9 relative): any breakpoint for linear, the ends for
@@ -251,7 +300,7 @@ class Table1D {
                Interpolation method = Interpolation::kLinear) const {
     const Axis::Segment s = x_.find(value_of(x));
     if (counter) {
-      if (s.below || s.above) counter->record(name_);
+      if (s.below || s.above) counter->record_1d(*this, value_of(x));
       detail::note_kink(*counter, name_, x_, x, method);
     }
     if (values_.size() == 1) return make_constant<T>(values_[0]);
@@ -297,7 +346,7 @@ class Table2D {
     const Axis::Segment sr = rows_.find(value_of(r));
     const Axis::Segment sc = cols_.find(value_of(c));
     if (counter) {
-      if (sr.below || sr.above || sc.below || sc.above) counter->record(name_);
+      if (sr.below || sr.above || sc.below || sc.above) counter->record_2d(*this, value_of(r), value_of(c));
       detail::note_kink(*counter, name_, rows_, r, method);
       detail::note_kink(*counter, name_, cols_, c, method);
     }

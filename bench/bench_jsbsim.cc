@@ -184,7 +184,9 @@ void BM_JsbsimStepRun(benchmark::State& state) {
   o.output_rate_hz = 10.0;
   o.rtol = 1e-3;
   o.atol = 1e-5;
-  const InputSignals& in = state.range(1) == 0 ? c.with_thrust : c.held_thrust;
+  // 2: the thrust history without a restart at each of its samples.
+  o.restart_at_slope_changes = state.range(1) != 2;
+  const InputSignals& in = state.range(1) == 1 ? c.held_thrust : c.with_thrust;
   long rhs = 0;
   for (auto _ : state) {
     SimulationResult res = simulate(model, c.x0, c.u0, in, o);
@@ -192,12 +194,13 @@ void BM_JsbsimStepRun(benchmark::State& state) {
     rhs = res.summary.rhs_evaluations;
     benchmark::DoNotOptimize(res);
   }
-  state.SetLabel(std::string(kStepJets[state.range(0)]) + (state.range(1) == 0 ? " thrust history" : " thrust held") +
+  static const char* const kFeeds[] = {" thrust history", " thrust held", " thrust history, no restarts"};
+  state.SetLabel(std::string(kStepJets[state.range(0)]) + kFeeds[state.range(1)] +
                  " " + std::to_string(c.window_s).substr(0, 4) + " s");
   state.counters["rhs"] = static_cast<double>(rhs);
 }
 BENCHMARK(BM_JsbsimStepRun)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 

@@ -436,6 +436,21 @@ std::vector<double> InputSignals::discontinuities(double t0_s, double t1_s) cons
   return out;
 }
 
+std::vector<double> InputSignals::jumps(double t0_s, double t1_s) const {
+  std::vector<double> out;
+  for (const auto* list : {&elevator, &stabilizer, &thrust}) {
+    for (const Signal& sig : *list) {
+      if (!sig.piecewise_constant()) continue;
+      for (const double t : sig.breakpoints()) {
+        if (t > t0_s && t < t1_s) out.push_back(t);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 bool InputSignals::piecewise_constant() const {
   for (const auto* list : {&elevator, &stabilizer, &thrust}) {
     for (const Signal& sig : *list) {

@@ -301,7 +301,10 @@ SimulationResult simulate(const DynamicModel& model, const StateVectord& x0,
   summary.options = options;
 
   std::vector<double> boundaries{0.0};
-  for (const double t : signals.discontinuities(0.0, options.duration_s)) boundaries.push_back(t);
+  for (const double t : options.restart_at_slope_changes ? signals.discontinuities(0.0, options.duration_s)
+                                                         : signals.jumps(0.0, options.duration_s)) {
+    boundaries.push_back(t);
+  }
   boundaries.push_back(options.duration_s);
   const std::vector<double> samples = sample_times(options.duration_s, options.output_rate_hz);
   result.time_s.reserve(samples.size());

@@ -209,15 +209,36 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   // The model's static lift with the controls at zero (the Hanke 747:
   // CL_basic(alpha_w, M)).
   auto cl_at = [&](double alpha) { return ac.aero->lift_estimate(p, alpha, speed_m_s, altitude_m, mach); };
+  // A coarse scan for the first bracket, then regula falsi (Illinois) in it:
+  // about 8 lift evaluations instead of a fine scan's 20-60.
   double alpha = 0.5 * (lo + hi);
-  const int n = 60;
-  double a0 = lo, c0 = cl_at(lo);
+  const int n = 12;
+  double a0 = lo, c0 = cl_at(lo) - cl_req;
   bool found = false;
   for (int i = 1; i <= n && !found; ++i) {
     const double a1 = lo + (hi - lo) * i / n;
-    const double c1 = cl_at(a1);
-    if ((c0 - cl_req) * (c1 - cl_req) <= 0.0 && c1 != c0) {
-      alpha = a0 + (cl_req - c0) * (a1 - a0) / (c1 - c0);
+    const double c1 = cl_at(a1) - cl_req;
+    if (c0 * c1 <= 0.0 && c1 != c0) {
+      double al = a0, cl_lo = c0, ah = a1, cl_hi = c1;
+      int side = 0;
+      for (int it = 0; it < 4; ++it) {
+        const double am = al - cl_lo * (ah - al) / (cl_hi - cl_lo);
+        const double cm = cl_at(am) - cl_req;
+        if (cm * cl_lo > 0.0) {
+          al = am;
+          cl_lo = cm;
+          if (side == -1) cl_hi *= 0.5;
+          side = -1;
+        } else {
+          ah = am;
+          cl_hi = cm;
+          if (side == 1) cl_lo *= 0.5;
+          side = 1;
+        }
+        if (cl_hi == cl_lo) break;
+      }
+      alpha = al - cl_lo * (ah - al) / (cl_hi - cl_lo);
+      if (!std::isfinite(alpha)) alpha = 0.5 * (al + ah);
       found = true;
     }
     a0 = a1;

@@ -651,6 +651,52 @@ TEST(JsbsimResponse, InitialAccelerationsEqualJsbsimsTrimResiduals) {
   }
 }
 
+// The settings of the speed benchmark (bench/bench_jsbsim.cc,
+// BM_JsbsimStepRun arg 2 = 2: DOPRI5 rtol 1e-3, atol 1e-5, no restart at the
+// thrust history's samples) against JSBSim's 12 kHz run: aerolpv's own
+// integration error there (against its rtol 1e-11 run) is at most a quarter of
+// JSBSim's 120 Hz integration error (against its 12 kHz run), and its alpha,
+// q and theta are closer to the 12 kHz run than JSBSim's 120 Hz run is.
+// (V and h carry the named model differences of docs/aircraft.md, which no
+// integrator setting changes.)
+TEST(JsbsimResponse, TheSpeedBenchmarksSettingsAreMoreAccurateThanJsbsimAt120Hz) {
+  for (const RespJet& jet : resp_jets()) {
+    const PointSetup p = setup_point(jet, "cruise_heavy");
+    const JsbsimRun fine =
+        read_jsbsim_run(jet.name, "step_cruise_heavy_dt12000.csv", p.aircraft->params.engines, 1.0 / 12000.0);
+    ASSERT_EQ(fine.t_s, p.jsbsim.t_s);
+    const NonlinearModel model(p.aircraft, AeroOptions{});
+    const InputSignals in = jsbsim_inputs(p, fine, true);
+    SimulationOptions o;
+    o.duration_s = p.window_s;
+    o.output_rate_hz = 10.0;
+    o.rtol = 1e-3;
+    o.atol = 1e-5;
+    o.restart_at_slope_changes = false;
+    const SimulationResult fast_run = simulate(model, p.x0, p.u0, in, o);
+    ASSERT_TRUE(fast_run.summary.completed()) << fast_run.summary.BriefReport();
+    EXPECT_EQ(fast_run.summary.segments, 2) << "restarted only at the elevator step";
+    std::vector<StateVectord> fast;
+    for (double t : p.jsbsim.t_s) fast.push_back(fast_run.states[static_cast<size_t>(std::lround(t * 10.0))]);
+    const std::vector<StateVectord> tight = run_at_samples(model, p, in, 1e-11);
+    const std::array<double, kVars> own = max_diff(fast, tight), jsbsim_integration = max_diff(p.jsbsim.x, fine.x);
+    const std::array<double, kVars> aerolpv_vs_fine = max_diff(fast, fine.x);
+    for (int v = 0; v < kVars; ++v) {
+      EXPECT_LE(own[v], 0.25 * jsbsim_integration[v]) << jet.name << " " << kVarName[v];
+    }
+    for (int v : {StateIndex::kAlpha, StateIndex::kPitchRate, StateIndex::kPitch}) {
+      EXPECT_LT(aerolpv_vs_fine[v], jsbsim_integration[v]) << jet.name << " " << kVarName[v];
+    }
+    if (print_table()) {
+      std::printf("| %s | own %.2g %.2g %.2g %.2g %.2g | vs 12k %.2g %.2g %.2g %.2g %.2g | jsbsim %.2g %.2g %.2g %.2g %.2g | rhs %ld |\n",
+                  jet.name, own[0], own[1], own[2], own[3], own[4], aerolpv_vs_fine[0], aerolpv_vs_fine[1],
+                  aerolpv_vs_fine[2], aerolpv_vs_fine[3], aerolpv_vs_fine[4], jsbsim_integration[0],
+                  jsbsim_integration[1], jsbsim_integration[2], jsbsim_integration[3], jsbsim_integration[4],
+                  fast_run.summary.rhs_evaluations);
+    }
+  }
+}
+
 }  // namespace jsbsim_response
 }  // namespace
 }  // namespace aerolpv

@@ -113,6 +113,9 @@ struct InputSignals {
   InputVectord increment_left_of(double t_s) const;
   /// Breakpoints of all signals strictly inside (`t0_s`, `t1_s`), ascending, unique.
   std::vector<double> discontinuities(double t0_s, double t1_s) const;
+  /// Only the jumps (the breakpoints of the piecewise-constant signals; a
+  /// series is continuous) strictly inside (`t0_s`, `t1_s`), ascending, unique.
+  std::vector<double> jumps(double t0_s, double t1_s) const;
   /// True when every signal is constant between breakpoints.
   bool piecewise_constant() const;
   /// True when no channel has a signal.

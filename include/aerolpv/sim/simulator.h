@@ -77,6 +77,13 @@ struct SimulationOptions {
   /// at which a table is looked up outside its data. Off: the run goes on
   /// with the tables held at their ends (kCompletedOutsideData at the end).
   bool stop_on_leaving_data = false;
+  /// Restart the integrator also where a piecewise-linear input series
+  /// changes slope (every sample of a `csv:` or Series signal), as well as
+  /// at its jumps. Off: only at jumps; DOPRI5's step control takes the
+  /// kinks of the (continuous) input, at a cost in accuracy there that the
+  /// tolerances bound. A long recorded input (e.g. JSBSim's thrust history)
+  /// runs several times faster off.
+  bool restart_at_slope_changes = true;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -94,6 +101,8 @@ struct SimulationOptions {
                  .described("smallest DOPRI5 step (below it the run ends: step_size_collapse)"));
     a->Visit(field("fixed_step_s", &fixed_step_s).above(0).at_most(1e6).in_unit("s").on_command_line("step")
                  .described("RK4 step"));
+    a->Visit(field("restart_at_slope_changes", &restart_at_slope_changes)
+                 .described("restart the integrator where an input series changes slope, not only at jumps"));
     a->Visit(field("stop_on_leaving_data", &stop_on_leaving_data)
                  .described("end the run where the state first leaves the data of a table (status left_data)"));
   }

@@ -302,8 +302,10 @@ void bind_aircraft(py::module_& m) {
       "override out of range.");
   m.def(
       "load_aircraft",
-      [](const std::string& path, std::optional<double> mass_kg, std::optional<double> iyy_kg_m2,
+      [](const py::object& path_like, std::optional<double> mass_kg, std::optional<double> iyy_kg_m2,
          std::optional<double> xcg_mac, std::optional<py::dict> configuration) {
+        // A str or any os.PathLike (pathlib.Path).
+        const std::string path = py::str(py::module_::import("os").attr("fspath")(path_like));
         if (is_jsbsim_aircraft_path(path)) {
           if (mass_kg || iyy_kg_m2 || xcg_mac) {
             throw InputError("mass_kg, iyy_kg_m2 and xcg_mac are the Hanke 747's overrides; a JSBSim aircraft's "

@@ -116,6 +116,21 @@ TrimResult solve_alpha_free(const Aircraft& ac, const AeroOptions& aero, double 
   return trim_internal::finish_result(ac, aero, prob, o, mode);
 }
 
+/// The problem at a given alpha (paper, at-alpha) and its warm start.
+TrimProblem alpha_given_problem(const Aircraft& ac, double alpha_rad, double speed_m_s, double altitude_m) {
+  TrimProblem prob;
+  prob.speed_m_s = speed_m_s;
+  prob.altitude_m = altitude_m;
+  prob.alpha_rad = alpha_rad;
+  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
+  return prob;
+}
+
+std::optional<Eigen::Vector3d> warm_start(const TrimProblem& prob, const TrimOptions& options) {
+  if (!options.initial_guess) return std::nullopt;
+  return trim_internal::unknowns_of(prob, prob.alpha_rad, *options.initial_guess);
+}
+
 }  // namespace
 
 std::string_view to_string(TrimMode mode) { return enum_name(mode); }
@@ -209,16 +224,10 @@ TrimResult trim_level_flight(const Aircraft& ac, const AeroOptions& aero, double
                                  ac.params.name));
   }
   validate_flight_point(ac, alpha_rad, speed_m_s, altitude_m);
-  TrimProblem prob;
-  prob.speed_m_s = speed_m_s;
-  prob.altitude_m = altitude_m;
-  prob.alpha_rad = alpha_rad;
-  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
-
+  const TrimProblem prob = alpha_given_problem(ac, alpha_rad, speed_m_s, altitude_m);
   // Initial guesses: the warm start; then a thrust from the drag polar and a
   // spread over the control ranges.
-  std::optional<Eigen::Vector3d> warm;
-  if (options.initial_guess) warm = trim_internal::unknowns_of(prob, alpha_rad, *options.initial_guess);
+  const std::optional<Eigen::Vector3d> warm = warm_start(prob, options);
   auto make_cold = [&] {
     const PhysicsEstimate est = trim_internal::physics_estimate(ac, speed_m_s, altitude_m, 0.0, 1.0);
     const double t0 = std::isfinite(est.thrust_scaled) ? est.thrust_scaled : 0.06;
@@ -243,17 +252,11 @@ TrimResult trim_at_alpha(const Aircraft& ac, const AeroOptions& aero, double alp
   options.Validate();
   validate_flight_point(ac, alpha_rad, speed_m_s, altitude_m);
   require_effector_value(ac, FixedEffector::kStabilizer, stabilizer_rad);
-  TrimProblem prob;
-  prob.speed_m_s = speed_m_s;
-  prob.altitude_m = altitude_m;
-  prob.alpha_rad = alpha_rad;
+  TrimProblem prob = alpha_given_problem(ac, alpha_rad, speed_m_s, altitude_m);
   prob.q_free = true;
   prob.fixed = FixedEffector::kStabilizer;
   prob.fixed_value_rad = stabilizer_rad;
-  prob.thrust_scale_n = trim_internal::thrust_scale(ac);
-
-  std::optional<Eigen::Vector3d> warm;
-  if (options.initial_guess) warm = trim_internal::unknowns_of(prob, alpha_rad, *options.initial_guess);
+  const std::optional<Eigen::Vector3d> warm = warm_start(prob, options);
   auto make_cold = [&] {
     // q from the lift the tables give at alpha (n = L / W = 1 + q V / g), the
     // thrust from the drag polar at level flight.

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aircraft/jsbsim_reference_jets.h"
 #include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
@@ -62,21 +63,8 @@ Csv read_reference_csv(const fs::path& p) {
   return csv;
 }
 
-struct Jet {
-  const char* name;
-  std::map<std::string, double> given;  ///< properties the reference run fixed (its flight controls removed)
-};
-
-const std::vector<Jet>& jets() {
-  static const std::vector<Jet> kJets = {
-      {"737", {}},
-      {"B747", {}},
-      {"A320", {}},
-      {"MD11", {}},
-      {"f16", {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}}},
-  };
-  return kJets;
-}
+using Jet = test::ReferenceJet;
+const std::vector<Jet>& jets() { return test::reference_jets(); }
 
 fs::path jet_file(const std::string& jet) { return fs::path(AEROLPV_TEST_DATA_DIR) / "jsbsim" / jet / (jet + ".xml"); }
 fs::path reference_fixture(const std::string& jet, const char* file) {

@@ -45,6 +45,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aircraft/jsbsim_reference_jets.h"
 #include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/expr/expression_aero.h"
@@ -386,20 +387,8 @@ class JsbsimDifferencesAdded final : public DynamicModel {
   double density_excess_, mach_excess_;
 };
 
-struct RespJet {
-  const char* name;
-  std::map<std::string, double> given;
-};
-const std::vector<RespJet>& resp_jets() {
-  static const std::vector<RespJet> kJets = {
-      {"737", {}},
-      {"B747", {}},
-      {"A320", {}},
-      {"MD11", {}},
-      {"f16", {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}}},
-  };
-  return kJets;
-}
+using RespJet = test::ReferenceJet;
+const std::vector<RespJet>& resp_jets() { return test::reference_jets(); }
 const char* const kRespPoints[] = {"cruise_heavy", "cruise_light", "mid", "approach_clean"};
 
 /// Everything of one point: the aircraft, JSBSim's t = 0 state and controls,

@@ -2,7 +2,7 @@
 // Fuzz target: a JSBSim aircraft definition (aircraft/NAME/NAME.xml) through
 // load_jsbsim_aircraft(). The loader reads from the file system, so the
 // input is written as <scratch>/aircraft/fuzzjet/fuzzjet.xml next to a small
-// Engines/ folder of our own (a turbine engine "fan" and a direct thruster
+// Engines/ folder of our own (the importer tests' toy turbine engine as "fan", and a direct thruster
 // "direct", written once; the seeds in corpus/jsbsim_xml/ use them).
 //
 // The loader opens the engine and thruster files the input names (the
@@ -19,45 +19,19 @@
 
 #include "aerolpv/aircraft/jsbsim_loader.h"
 #include "aerolpv/core/error.h"
+#include "../aircraft/jsbsim_toy_aircraft.h"  // the toy turbine engine of the importer tests
 #include "fuzz_common.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view kEngine = R"(<?xml version="1.0"?>
-<turbine_engine name="fan">
-  <milthrust unit="LBS"> 20000 </milthrust>
-  <function name="IdleThrust">
-    <table>
-      <independentVar lookup="row">velocities/mach</independentVar>
-      <independentVar lookup="column">atmosphere/density-altitude</independentVar>
-      <tableData>
-             0      40000
-        0.0  0.05   0.10
-        1.0  0.00   0.04
-      </tableData>
-    </table>
-  </function>
-  <function name="MilThrust">
-    <table>
-      <independentVar lookup="row">velocities/mach</independentVar>
-      <independentVar lookup="column">atmosphere/density-altitude</independentVar>
-      <tableData>
-             0      40000
-        0.0  1.00   0.30
-        1.0  1.10   0.35
-      </tableData>
-    </table>
-  </function>
-</turbine_engine>
-)";
 
 const fs::path& aircraft_file() {
   static const fs::path file = [] {
     const fs::path dir = aerolpv::fuzz::scratch_dir() / "aircraft" / "fuzzjet";
     fs::create_directories(dir / "Engines");
-    std::ofstream(dir / "Engines" / "fan.xml") << kEngine;
+    std::ofstream(dir / "Engines" / "fan.xml") << aerolpv::test::toy_engine_xml();
     std::ofstream(dir / "Engines" / "direct.xml") << "<?xml version=\"1.0\"?>\n<direct name=\"Direct\">\n</direct>\n";
     return dir / "fuzzjet.xml";
   }();

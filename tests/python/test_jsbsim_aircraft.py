@@ -45,7 +45,7 @@ def test_trim_matches_jsbsim_fgtrim(jet):
 
 
 def test_jacobian_matches_central_differences():
-    ac = aerolpv.load_aircraft(str(DATA / "737" / "737.xml"))
+    ac = aerolpv.load_aircraft(DATA / "737" / "737.xml")  # a pathlib.Path
     x = np.array([0.06, 0.01, 220.0, 0.07, 9000.0])
     u = np.array([-0.05, 0.0, 25000.0])
     _, a, b = ac.jacobians(x, u)
@@ -221,7 +221,7 @@ def test_python_function_substitution_export_and_lpv_norm_of_an_imported_jet():
     """The Python form of export --model function and lpv-norm: the trim point
     defaults to the level trim (no stabilizer), and lpv_norm's verdict agrees
     with numpy's eigenvalues of the exported matrices."""
-    ac = aerolpv.load_aircraft(str(DATA / "737" / "737.xml"))
+    ac = aerolpv.load_aircraft(DATA / "737" / "737.xml")  # a pathlib.Path
     level = aerolpv.trim_conventional(ac, 200.0, 7000.0, fixed="stabilizer")
     fs = aerolpv.function_substitution_model(ac, trim_speed_m_s=200.0, trim_altitude_m=7000.0)
     e = aerolpv.lpv_export(fs, aircraft=ac)

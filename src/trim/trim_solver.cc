@@ -25,6 +25,7 @@ struct Evaluation {
   Eigen::Vector3d r;
   Eigen::Matrix3d j;
   double norm;
+  LookupCounter counter;  ///< the lookups outside the data at this point
 };
 
 Evaluation evaluate(const Aircraft& ac, const AeroOptions& aero, const TrimProblem& prob,
@@ -57,10 +58,10 @@ Evaluation evaluate(const Aircraft& ac, const AeroOptions& aero, const TrimProbl
     u(InputIndex::kElevator) = p0;
     u(InputIndex::kStabilizer) = p1;
   }
-  const StateVector<Ad3> f = longitudinal_derivatives<Ad3>(ac, aero, x, u);
+  Evaluation e;
+  const StateVector<Ad3> f = longitudinal_derivatives<Ad3>(ac, aero, x, u, &e.counter);
   const Eigen::Vector3d s = residual_scales(ac, prob.speed_m_s);
   const Ad3* rows[3] = {&f(StateIndex::kSpeed), &f(StateIndex::kAlpha), &f(StateIndex::kPitchRate)};
-  Evaluation e;
   for (int i = 0; i < 3; ++i) {
     e.r(i) = rows[i]->value() * s(i);
     e.j.row(i) = rows[i]->derivatives().transpose() * s(i);
@@ -82,6 +83,7 @@ struct NewtonOutcome {
   Eigen::Vector3d r;
   double norm;
   int iterations;
+  LookupCounter counter;  ///< of the evaluation at p
 };
 
 /// Newton with a backtracking (Armijo) line search on ||r||; when the Newton
@@ -127,7 +129,7 @@ NewtonOutcome newton(const Aircraft& ac, const AeroOptions& aero, const TrimProb
     }
     if (!improved) break;
   }
-  return {p, e.r, e.norm, it};
+  return {p, e.r, e.norm, it, std::move(e.counter)};
 }
 
 }  // namespace
@@ -189,6 +191,8 @@ SolveOutcome solve(const Aircraft& ac, const AeroOptions& aero, const TrimProble
       best.r = o.r;
       best.norm = o.norm;
       best.iterations = o.iterations;
+      best.counter = o.counter;
+      best.counted = true;
     }
     if (o.norm <= options.tolerance) break;
   }
@@ -212,9 +216,9 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   // A coarse scan for the first bracket, then regula falsi (Illinois) in it:
   // about 8 lift evaluations instead of a fine scan's 20-60.
   double alpha = 0.5 * (lo + hi);
+  bool found = false;
   const int n = 12;
   double a0 = lo, c0 = cl_at(lo) - cl_req;
-  bool found = false;
   for (int i = 1; i <= n && !found; ++i) {
     const double a1 = lo + (hi - lo) * i / n;
     const double c1 = cl_at(a1) - cl_req;
@@ -278,7 +282,10 @@ TrimResult finish_result(const Aircraft& ac, const AeroOptions& aero, const Trim
   result.load_factor = pull_up_load_factor(prob.q_free ? o.p(1) : prob.pitch_rate_rad_s, prob.speed_m_s,
                                            prob.gamma_rad);
   if (prob.alpha_free) result.fixed_effector = prob.fixed;
-  if (x.allFinite() && u.allFinite()) {
+  if (o.counted) {  // the solver's own evaluation at the solution: the same lookups
+    result.clamped_lookups = o.counter.clamped;
+    result.first_outside = o.counter.first;
+  } else if (x.allFinite() && u.allFinite()) {
     LookupCounter counter;
     (void)longitudinal_derivatives<double>(ac, aero, x, u, &counter);
     result.clamped_lookups = counter.clamped;

@@ -69,6 +69,10 @@ struct SolveOutcome {
   int iterations = 0;  ///< iterations of the returned start
   int starts = 0;      ///< starts tried
   bool converged = false;
+  /// The lookups outside the data of the solver's evaluation at p (counted:
+  /// the solver evaluated there).
+  LookupCounter counter;
+  bool counted = false;
 };
 
 /// Newton from each guess in turn (at most options.max_restarts + 1 of them)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "aerolpv/model/nonlinear_model.h"
 #include "aerolpv/sim/simulator.h"
 #include "aerolpv/trim/trim.h"
+#include "aerolpv/trim/trim_request.h"
 
 namespace aerolpv {
 namespace {
@@ -101,6 +103,68 @@ void BM_JsbsimTrimCold(benchmark::State& state) {
   state.SetLabel(jet_name(which));
 }
 BENCHMARK(BM_JsbsimTrimCold)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The cold level trim of every validation jet at each of JSBSim's four
+// reference points (tools/jsbsim_reference/points.csv: speed, altitude and
+// fuel as in tests/fixtures/jsbsim_reference/NAME/trim.csv), the request of
+// the FGTrim comparison test (jsbsim_reference_test.cc): the problem FGTrim
+// solves in tools/jsbsim_reference's timings, point for point. Args: jet
+// (737, B747, A320, MD11, f16), point (row of trim.csv).
+const char* const kTrimJets[] = {"737", "B747", "A320", "MD11", "f16"};
+
+struct TrimPoint {
+  std::string label;
+  Aircraft aircraft;
+  TrimRequest request;
+};
+
+/// Row `row` of the jet's trim.csv: its point name, fuel fraction, speed and
+/// altitude.
+TrimPoint trim_point(int jet, int row) {
+  const std::string name = kTrimJets[jet];
+  std::ifstream in(std::filesystem::path(AEROLPV_BENCH_FIXTURE_DIR) / "jsbsim_reference" / name / "trim.csv");
+  std::string line;
+  std::getline(in, line);
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  for (int r = 0; r <= row; ++r) std::getline(in, line);
+  const std::vector<std::string> cells = split(line);
+  auto num = [&](const std::string& column) {
+    for (size_t k = 0; k < header.size(); ++k) {
+      if (header[k] == column) return std::stod(cells.at(k));
+    }
+    throw std::runtime_error("no column " + column);
+  };
+  JsbsimConfiguration c;
+  c.fuel_fraction = num("set_fuel_fraction");
+  if (name == "f16") c.properties = {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}};
+  TrimPoint p{name + " " + cells.at(0), load_jsbsim_aircraft(jsbsim_file(name), c), TrimRequest{}};
+  p.request.mode = TrimMode::kConventional;
+  p.request.fixed = FixedEffector::kStabilizer;
+  p.request.speed_m_s = num("vt_mps");
+  p.request.altitude_m = num("h_sl_ft") * units::kFtToM;
+  return p;
+}
+
+void BM_JsbsimTrimColdAtPoint(benchmark::State& state) {
+  const TrimPoint p = trim_point(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  bool converged = true;
+  for (auto _ : state) {
+    TrimResult r = trim(p.aircraft, AeroOptions{}, p.request);
+    converged = converged && r.converged;
+    benchmark::DoNotOptimize(r);
+  }
+  if (!converged) state.SkipWithError("the trim did not converge");
+  state.SetLabel(p.label);
+}
+BENCHMARK(BM_JsbsimTrimColdAtPoint)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMicrosecond);
 
 // The 60-s (F-16: 3-s) elevator step from JSBSim's cruise_heavy trim, fed
 // JSBSim's 12 kHz thrust history (linear between its 10 Hz / 1 Hz samples:

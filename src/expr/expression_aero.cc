@@ -34,26 +34,36 @@ ExpressionAero::ExpressionAero(expr::Graph graph, std::string description)
     }
     terms.push_back(node);
   }
-  terms_schedule_ = graph_.schedule(terms);
+  const std::vector<int> terms_nodes = graph_.schedule(terms);
+  terms_schedule_ = graph_.prepare(terms_nodes);
+  const int cl_static = output_node(AeroOutput::kClStatic);
+  lift_schedule_ = graph_.prepare(graph_.schedule(std::span<const int>(&cl_static, 1)));
   std::vector<bool> done(static_cast<size_t>(graph_.num_nodes()), false);
-  for (int i : terms_schedule_) done[static_cast<size_t>(i)] = true;
+  for (int i : terms_nodes) done[static_cast<size_t>(i)] = true;
   const int cd = output_node(AeroOutput::kCd);
-  drag_schedule_ = graph_.schedule(std::span<const int>(&cd, 1), done);
+  drag_schedule_ = graph_.prepare(graph_.schedule(std::span<const int>(&cd, 1), done));
+  std::vector<int> drag_inputs;
   for (int i : graph_.schedule(std::span<const int>(&cd, 1))) {
-    if (done[static_cast<size_t>(i)]) drag_inputs_schedule_.push_back(i);
+    if (done[static_cast<size_t>(i)]) drag_inputs.push_back(i);
   }
+  drag_inputs_schedule_ = graph_.prepare(drag_inputs);
 }
 
-double ExpressionAero::lift_estimate(const AircraftParams& p, double alpha_rad, double speed_m_s, double altitude_m,
-                                     double mach) const {
-  return terms_t<double>(p, AeroOptions{}, {alpha_rad, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0}, nullptr)
-      .cl_static;
+double ExpressionAero::lift_estimate(const AircraftParams&, const AeroCondition<double>& c) const {
+  Workspace<double> w(*this, c);
+  graph_.evaluate<double>(w.variables(), w.values(), lift_schedule_, expr::EvalOptions{});
+  return w.values()[static_cast<size_t>(output_node(AeroOutput::kClStatic))];
 }
 
-double ExpressionAero::drag_estimate(const AircraftParams& p, double cl, double alpha_rad, double speed_m_s,
-                                     double altitude_m, double mach, double load_factor) const {
-  return drag_t<double>(p, AeroOptions{}, {alpha_rad, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0},
-                        {cl, cl, 0.0, load_factor}, nullptr);
+std::vector<double> ExpressionAero::evaluate_all(const AeroCondition<double>& c) const {
+  Workspace<double> w(*this, c);
+  graph_.evaluate<double>(w.variables(), w.values(), expr::EvalOptions{});
+  return {w.values().begin(), w.values().end()};
+}
+
+double ExpressionAero::drag_estimate(const AircraftParams& p, const AeroCondition<double>& c, double cl,
+                                     double load_factor) const {
+  return drag_t<double>(p, AeroOptions{}, c, {cl, cl, 0.0, load_factor}, nullptr);
 }
 
 ThrustLimits ThrustGraphModel::limits(const AircraftParams&, double mach, double altitude_m,

@@ -85,4 +85,18 @@ std::vector<int> Graph::schedule(std::span<const int> roots, const std::vector<b
   return out;
 }
 
+Schedule Graph::prepare(std::span<const int> schedule) const {
+  Schedule s;
+  for (int i : schedule) {
+    const Node& n = nodes_[static_cast<size_t>(i)];
+    if (n.op == Op::kConstant) {
+      s.constants.push_back(i);
+      s.constant_values.push_back(n.value);
+    } else {
+      s.nodes.push_back(i);
+    }
+  }
+  return s;
+}
+
 }  // namespace aerolpv::expr

@@ -314,7 +314,8 @@ Graph GraphBuilder::build(std::vector<std::pair<std::string, int>> outputs) && {
       all_constant = all_constant && g.nodes_[g.args_[node.first_arg + k]].op == Op::kConstant;
     }
     if (!all_constant) continue;
-    const double v = g.eval_node<double>(static_cast<int>(i), std::span<const double>(), folded, EvalOptions{});
+    g.eval_node<double>(static_cast<int>(i), std::span<const double>(), folded, EvalOptions{});
+    const double v = folded[i];
     node = Node{};
     node.op = Op::kConstant;
     node.value = v;

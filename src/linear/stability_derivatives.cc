@@ -47,7 +47,8 @@ Coefficients<T> coefficients_at(const Aircraft& ac, const AeroOptions& opt, cons
   const T qs = 0.5 * atm.density_kg_m3 * speed * speed * p.wing_area_m2;
   const T mach = speed / atm.speed_of_sound_m_s;
   const T altitude = make_constant<T>(altitude_m);
-  const AeroCondition<T> cond{alpha, q, speed, altitude, mach, elevator, stabilizer};
+  const AeroCondition<T> cond{alpha,    q,         speed, altitude, mach, elevator, stabilizer,
+                              make_constant<T>(atm.density_kg_m3)};
   const AeroTerms<T> at = aero_terms(ac, opt, cond, counter);
   const T cl = (at.cl_static + at.dcl_dalphadot * alpha_dot) / (1.0 - at.dcl_dnz * qs / (p.mass_kg * g));
   const T load_factor = qs * cl / (p.mass_kg * g);

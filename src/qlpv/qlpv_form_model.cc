@@ -49,7 +49,8 @@ Tangent<T> drag_at_q_eq(const DragContext<T>& c, double q_eq, LookupCounter* cou
   const AeroCondition<T>& k = c.condition;
   const D q(make_constant<T>(q_eq), make_constant<T>(1.0));
   const AeroCondition<D> cond{constant(k.alpha_rad), q, constant(k.speed_m_s), constant(k.altitude_m),
-                              constant(k.mach), constant(k.elevator_rad), constant(k.stabilizer_rad)};
+                              constant(k.mach), constant(k.elevator_rad), constant(k.stabilizer_rad),
+                              constant(k.density_kg_m3)};
   const AeroTerms<D> at = aero_terms(c.aircraft, c.options, cond, nullptr);
   const LiftSolution<D> lift =
       solve_lift<D>(c.aircraft.params, at, q, cond.speed_m_s, constant(c.qs), constant(c.sin_alpha),

@@ -212,7 +212,10 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
   const double lo = ac.limits.alpha_min_rad, hi = ac.limits.alpha_max_rad;
   // The model's static lift with the controls at zero (the Hanke 747:
   // CL_basic(alpha_w, M)).
-  auto cl_at = [&](double alpha) { return ac.aero->lift_estimate(p, alpha, speed_m_s, altitude_m, mach); };
+  auto condition = [&](double alpha) {
+    return AeroCondition<double>{alpha, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0, atm.density_kg_m3};
+  };
+  auto cl_at = [&](double alpha) { return ac.aero->lift_estimate(p, condition(alpha)); };
   // A coarse scan for the first bracket, then regula falsi (Illinois) in it:
   // about 8 lift evaluations instead of a fine scan's 20-60.
   double alpha = 0.5 * (lo + hi);
@@ -249,7 +252,7 @@ PhysicsEstimate physics_estimate(const Aircraft& ac, double speed_m_s, double al
     c0 = c1;
   }
   if (!found) alpha = cl_req < cl_at(lo) ? lo : hi - 2.0 * units::kDegToRad;
-  const double cd = ac.aero->drag_estimate(p, cl_req, alpha, speed_m_s, altitude_m, mach, load_factor);
+  const double cd = ac.aero->drag_estimate(p, condition(alpha), cl_req, load_factor);
   const double thrust_total = qs * cd + weight * std::sin(gamma_rad);
   // thrust per engine / (weight per engine) = total thrust / weight
   return {alpha, thrust_total / weight};
@@ -259,7 +262,8 @@ double load_factor_estimate(const Aircraft& ac, double alpha_rad, double speed_m
   const AtmosphereState<double> atm = isa(altitude_m);
   const double qs = 0.5 * atm.density_kg_m3 * speed_m_s * speed_m_s * ac.params.wing_area_m2;
   const double mach = speed_m_s / atm.speed_of_sound_m_s;
-  const double cl = ac.aero->lift_estimate(ac.params, alpha_rad, speed_m_s, altitude_m, mach);
+  const double cl = ac.aero->lift_estimate(
+      ac.params, AeroCondition<double>{alpha_rad, 0.0, speed_m_s, altitude_m, mach, 0.0, 0.0, atm.density_kg_m3});
   return cl * qs / (ac.params.mass_kg * units::kStandardGravity);
 }
 

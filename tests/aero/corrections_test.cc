@@ -145,8 +145,14 @@ double speed_at(double mach, double altitude_m) { return mach * isa(altitude_m).
 double cm_alpha(const Aircraft& ac, const AeroOptions& opt, const StabilizerTrim& t) {
   const State& s = t.trim.state;
   auto cm = [&](double alpha) {
-    const AeroCondition<double> c{alpha, 0.0, s.speed_m_s, s.altitude_m, t.q.mach,
-                                  t.trim.controls.elevator_rad, t.trim.controls.stabilizer_rad};
+    const AeroCondition<double> c{alpha,
+                                  0.0,
+                                  s.speed_m_s,
+                                  s.altitude_m,
+                                  t.q.mach,
+                                  t.trim.controls.elevator_rad,
+                                  t.trim.controls.stabilizer_rad,
+                                  isa(s.altitude_m).density_kg_m3};
     return aero_terms(ac, opt, c).cm_static;
   };
   const double h = 1.0 * kDegToRad;
@@ -277,7 +283,7 @@ TEST(AeroCorrectionsOff, ModelIsTheRawBuildUpWhenSwitchedOff) {
     }
   }
   // Off, the reduced model's Cm at zero rate and controls is the raw Cm_basic.
-  const AeroCondition<double> c{3.0 * kDegToRad, 0.0, 265.0, 12192.0, 0.9, 0.0, 0.0};
+  const AeroCondition<double> c{3.0 * kDegToRad, 0.0, 265.0, 12192.0, 0.9, 0.0, 0.0, isa(12192.0).density_kg_m3};
   EXPECT_NEAR(aero_terms(ac, options(AeroModelKind::kReduced, false, false), c).cm_static,
               hanke_tables(ac).cm_basic(5.0, 0.0), 1e-14);
 }
@@ -290,7 +296,7 @@ TEST(AeroCorrectionsOff, EachSwitchAddsExactlyItsTable) {
   const double cd1 = hanke_aero(ac).drag_coefficient(ac.params, options(AeroModelKind::kReduced, true, false), cl_star, m, alpha, 0.0);
   EXPECT_NEAR(cd1 - cd0, (*hanke_tables(ac).cd_cruise_correction)(cl_star, m), 1e-15);
   EXPECT_LT(cd1, cd0);
-  const AeroCondition<double> c{alpha, 0.0, 260.0, 12192.0, m, 0.0, 0.0};
+  const AeroCondition<double> c{alpha, 0.0, 260.0, 12192.0, m, 0.0, 0.0, isa(12192.0).density_kg_m3};
   const double cm0 = aero_terms(ac, base, c).cm_static;
   const double cm1 = aero_terms(ac, options(AeroModelKind::kReduced, false, true), c).cm_static;
   EXPECT_NEAR(cm1 - cm0, (*hanke_tables(ac).cm_mach_correction)(3.0, m), 1e-15);

@@ -114,7 +114,7 @@ TEST(JsbsimLoader, AerodynamicCoefficientsMatchTheFileWrittenOut) {
     for (double speed : {120.0, 230.0}) {
       const double h = 5000.0, q = 0.02, elevator = -0.05;
       const double mach = speed / isa(h).speed_of_sound_m_s;
-      const AeroTerms<double> t = aero_terms(ac, opt, AeroCondition<double>{alpha, q, speed, h, mach, elevator, 0.0});
+      const AeroTerms<double> t = aero_terms(ac, opt, AeroCondition<double>{alpha, q, speed, h, mach, elevator, 0.0, isa(h).density_kg_m3});
       const double ci2vel = 0.5 * 10 * units::kFtToM / speed;
       const double a = std::clamp(alpha, -0.2, 0.4);
       EXPECT_NEAR(t.cl_static, kmach(mach) * cl_alpha_table(a) + 0.4 * elevator, 1e-12) << alpha;
@@ -124,7 +124,7 @@ TEST(JsbsimLoader, AerodynamicCoefficientsMatchTheFileWrittenOut) {
       EXPECT_NEAR(t.cm_static, -0.5 * alpha - 1.2 * elevator - 15 * ci2vel * q, 1e-12);
       EXPECT_NEAR(t.dcm_dalphadot, -6 * ci2vel, 1e-14);
       const double cl = 0.7;
-      const AeroCondition<double> c{alpha, q, speed, h, mach, elevator, 0.0};
+      const AeroCondition<double> c{alpha, q, speed, h, mach, elevator, 0.0, isa(h).density_kg_m3};
       EXPECT_NEAR(drag_after_lift(ac, opt, c, cl, cl, 0.01, 1.0), 0.02 + 0.05 * cl * cl, 1e-14);
     }
   }
@@ -134,7 +134,8 @@ TEST(JsbsimLoader, OutsideTheTablesIsCountedWithTheTable) {
   const Aircraft ac = load_toy();
   LookupCounter counter;
   const double speed = 150.0, h = 3000.0;
-  (void)aero_terms(ac, AeroOptions{}, AeroCondition<double>{0.6, 0.0, speed, h, speed / isa(h).speed_of_sound_m_s, 0.0, 0.0},
+  (void)aero_terms(ac, AeroOptions{}, AeroCondition<double>{0.6, 0.0, speed, h, speed / isa(h).speed_of_sound_m_s, 0.0, 0.0,
+                                                          isa(h).density_kg_m3},
                    &counter);
   EXPECT_EQ(counter.clamped, 1);
   EXPECT_NE(counter.first_table.find("CLalpha"), std::string::npos) << counter.first_table;

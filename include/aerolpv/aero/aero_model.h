@@ -46,6 +46,9 @@ struct AeroCondition {
   T mach;
   T elevator_rad;
   T stabilizer_rad;
+  /// The air density at altitude_m (ISA), kg/m^3: the caller has it from
+  /// the Mach number's atmosphere, so a model need not evaluate it again.
+  T density_kg_m3;
 };
 
 /// The coefficients, split as described in the file comment.
@@ -117,12 +120,12 @@ class AeroModel {
   AEROLPV_AERO_SCALARS(AEROLPV_AERO_MODEL_DECLARE)
 #undef AEROLPV_AERO_MODEL_DECLARE
 
-  /// The static lift coefficient at `alpha` with the controls at zero, and the
-  /// drag coefficient at lift `cl`: the first guesses of trim (no derivatives).
-  virtual double lift_estimate(const AircraftParams& p, double alpha_rad, double speed_m_s, double altitude_m,
-                               double mach) const = 0;
-  virtual double drag_estimate(const AircraftParams& p, double cl, double alpha_rad, double speed_m_s,
-                               double altitude_m, double mach, double load_factor) const = 0;
+  /// The static lift coefficient at `c` (its q and controls are zero), and the
+  /// drag coefficient there at lift `cl` and load factor `load_factor`: the
+  /// first guesses of trim (no derivatives).
+  virtual double lift_estimate(const AircraftParams& p, const AeroCondition<double>& c) const = 0;
+  virtual double drag_estimate(const AircraftParams& p, const AeroCondition<double>& c, double cl,
+                               double load_factor) const = 0;
 };
 
 /// Implements every scalar's virtual of AeroModel with `Derived`'s templates

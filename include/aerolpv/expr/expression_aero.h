@@ -17,14 +17,16 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <map>
+#include <memory_resource>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "aerolpv/aero/aero_model.h"
-#include "aerolpv/atmosphere/isa.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/expr/graph.h"
 
@@ -85,10 +87,9 @@ class ExpressionAero final : public AeroModelFor<ExpressionAero> {
   template <class T>
   AeroTerms<T> terms_t(const AircraftParams&, const AeroOptions& opt, const AeroCondition<T>& c,
                        LookupCounter* counter) const {
-    const std::vector<T> vars = condition_variables(c);
-    std::vector<T> v = workspace(c);
-    graph_.evaluate<T>(vars, v, terms_schedule_, expr::EvalOptions{counter, opt.interpolation});
-    auto out = [&](AeroOutput o) { return v[static_cast<size_t>(output_node(o))]; };
+    Workspace<T> w(*this, c);
+    graph_.evaluate<T>(w.variables(), w.values(), terms_schedule_, expr::EvalOptions{counter, opt.interpolation});
+    auto out = [&](AeroOutput o) { return w.values()[static_cast<size_t>(output_node(o))]; };
     T dcm_dalphadot = out(AeroOutput::kDcmDalphadot);
     T dcl_dalphadot = out(AeroOutput::kDclDalphadot);
     if (!opt.alpha_dot_terms) {
@@ -104,21 +105,19 @@ class ExpressionAero final : public AeroModelFor<ExpressionAero> {
   template <class T>
   T drag_t(const AircraftParams&, const AeroOptions& opt, const AeroCondition<T>& c, const DragInputs<T>& in,
            LookupCounter* counter) const {
-    std::vector<T> vars = condition_variables(c);
-    set_late(vars, AeroVariable::kAlphaDotRadS, opt.alpha_dot_terms ? in.alpha_dot_rad_s : T(in.alpha_dot_rad_s * 0.0));
-    set_late(vars, AeroVariable::kLoadFactor, in.load_factor);
-    set_late(vars, AeroVariable::kLiftCoefficient, in.cl);
-    std::vector<T> v = workspace(c);
+    Workspace<T> w(*this, c);
+    w.set(AeroVariable::kAlphaDotRadS, opt.alpha_dot_terms ? in.alpha_dot_rad_s : T(in.alpha_dot_rad_s * 0.0));
+    w.set(AeroVariable::kLoadFactor, in.load_factor);
+    w.set(AeroVariable::kLiftCoefficient, in.cl);
     // The nodes the drag shares with the terms were counted by terms_t.
-    graph_.evaluate<T>(vars, v, drag_inputs_schedule_, expr::EvalOptions{nullptr, opt.interpolation});
-    graph_.evaluate<T>(vars, v, drag_schedule_, expr::EvalOptions{counter, opt.interpolation});
-    return v[static_cast<size_t>(output_node(AeroOutput::kCd))];
+    graph_.evaluate<T>(w.variables(), w.values(), drag_inputs_schedule_, expr::EvalOptions{nullptr, opt.interpolation});
+    graph_.evaluate<T>(w.variables(), w.values(), drag_schedule_, expr::EvalOptions{counter, opt.interpolation});
+    return w.values()[static_cast<size_t>(output_node(AeroOutput::kCd))];
   }
 
-  double lift_estimate(const AircraftParams& p, double alpha_rad, double speed_m_s, double altitude_m,
-                       double mach) const override;
-  double drag_estimate(const AircraftParams& p, double cl, double alpha_rad, double speed_m_s, double altitude_m,
-                       double mach, double load_factor) const override;
+  double lift_estimate(const AircraftParams& p, const AeroCondition<double>& c) const override;
+  double drag_estimate(const AircraftParams& p, const AeroCondition<double>& c, double cl,
+                       double load_factor) const override;
 
   const expr::Graph& graph() const { return graph_; }
   int output_node(AeroOutput o) const { return outputs_[static_cast<size_t>(o)]; }
@@ -126,61 +125,73 @@ class ExpressionAero final : public AeroModelFor<ExpressionAero> {
   int variable_index(AeroVariable v) const { return variables_[static_cast<size_t>(v)]; }
   bool reads(AeroVariable v) const { return variable_index(v) >= 0; }
 
-  /// The flight variables of one evaluation (the late ones may be left zero
-  /// for the terms).
-  template <class T>
-  std::vector<T> variables(const T& alpha, const T& q, const T& speed, const T& altitude, const T& mach,
-                           const T& elevator, const T& stabilizer) const {
-    std::vector<T> v(static_cast<size_t>(graph_.num_variables()), make_constant<T>(0.0) * mach);
-    const AtmosphereState<T> atm = isa(altitude);
-    auto put = [&](AeroVariable k, const T& x) {
-      const int i = variable_index(k);
-      if (i >= 0) v[static_cast<size_t>(i)] = x;
-    };
-    put(AeroVariable::kAlphaRad, alpha);
-    put(AeroVariable::kPitchRateRadS, q);
-    put(AeroVariable::kSpeedMS, speed);
-    put(AeroVariable::kAltitudeM, altitude);
-    put(AeroVariable::kMach, mach);
-    if (reads(AeroVariable::kDynamicPressurePa)) put(AeroVariable::kDynamicPressurePa, T(0.5 * atm.density_kg_m3 * speed * speed));
-    put(AeroVariable::kDensityKgM3, atm.density_kg_m3);
-    put(AeroVariable::kElevatorRad, elevator);
-    put(AeroVariable::kStabilizerRad, stabilizer);
-    return v;
-  }
-
-  /// Sets a late variable (after the lift loop) in `v`.
-  template <class T>
-  void set_late(std::vector<T>& v, AeroVariable k, const T& x) const {
-    const int i = variable_index(k);
-    if (i >= 0) v[static_cast<size_t>(i)] = x;
-  }
-
   /// The nodes the terms need; of those, the ones the drag reads too; and the
   /// nodes only the drag needs. The drag is evaluated in a call of its own
   /// (after the lift loop): drag_inputs_schedule() then drag_schedule().
-  const std::vector<int>& terms_schedule() const { return terms_schedule_; }
-  const std::vector<int>& drag_inputs_schedule() const { return drag_inputs_schedule_; }
-  const std::vector<int>& drag_schedule() const { return drag_schedule_; }
+  const expr::Schedule& terms_schedule() const { return terms_schedule_; }
+  const expr::Schedule& drag_inputs_schedule() const { return drag_inputs_schedule_; }
+  const expr::Schedule& drag_schedule() const { return drag_schedule_; }
+  /// Every node of the graph at `c` (the late variables zero), in node order:
+  /// for reports on outputs the model does not use (an importer's lateral
+  /// axes).
+  std::vector<double> evaluate_all(const AeroCondition<double>& c) const;
+
+  /// The nodes of the static lift alone (cl_static): the trim's first guess.
+  const expr::Schedule& lift_schedule() const { return lift_schedule_; }
 
  private:
+  /// The flight variables and one value per node of one evaluation, on the
+  /// stack for the graphs of ordinary aircraft (a few hundred nodes) and on
+  /// the heap beyond: no allocation per call otherwise. The node values are
+  /// left default-constructed: a schedule evaluates every node it reads
+  /// before reading it.
   template <class T>
-  std::vector<T> condition_variables(const AeroCondition<T>& c) const {
-    return variables(c.alpha_rad, c.q_rad_s, c.speed_m_s, c.altitude_m, c.mach, c.elevator_rad, c.stabilizer_rad);
-  }
-  /// One value per node of the graph, before evaluation.
-  template <class T>
-  std::vector<T> workspace(const AeroCondition<T>& c) const {
-    return std::vector<T>(static_cast<size_t>(graph_.num_nodes()), make_constant<T>(0.0) * c.mach);
-  }
+  class Workspace {
+   public:
+    Workspace(const ExpressionAero& model, const AeroCondition<T>& c)
+        : model_(model),
+          resource_(buffer_, sizeof(buffer_)),
+          variables_(static_cast<size_t>(model.graph_.num_variables()), make_constant<T>(0.0) * c.mach, &resource_),
+          values_(static_cast<size_t>(model.graph_.num_nodes()), &resource_) {
+      set(AeroVariable::kAlphaRad, c.alpha_rad);
+      set(AeroVariable::kPitchRateRadS, c.q_rad_s);
+      set(AeroVariable::kSpeedMS, c.speed_m_s);
+      set(AeroVariable::kAltitudeM, c.altitude_m);
+      set(AeroVariable::kMach, c.mach);
+      if (model.reads(AeroVariable::kDynamicPressurePa)) {
+        set(AeroVariable::kDynamicPressurePa, T(0.5 * c.density_kg_m3 * c.speed_m_s * c.speed_m_s));
+      }
+      set(AeroVariable::kDensityKgM3, c.density_kg_m3);
+      set(AeroVariable::kElevatorRad, c.elevator_rad);
+      set(AeroVariable::kStabilizerRad, c.stabilizer_rad);
+    }
+    Workspace(const Workspace&) = delete;
+    Workspace& operator=(const Workspace&) = delete;
+
+    /// Sets variable `k` (if the graph reads it).
+    void set(AeroVariable k, const T& x) {
+      const int i = model_.variable_index(k);
+      if (i >= 0) variables_[static_cast<size_t>(i)] = x;
+    }
+    std::span<const T> variables() const { return variables_; }
+    std::span<T> values() { return values_; }
+
+   private:
+    const ExpressionAero& model_;
+    alignas(64) std::byte buffer_[16384];
+    std::pmr::monotonic_buffer_resource resource_;
+    std::pmr::vector<T> variables_;
+    std::pmr::vector<T> values_;
+  };
 
   expr::Graph graph_;
   std::string description_;
   std::array<int, static_cast<size_t>(AeroOutput::kCount)> outputs_{};
   std::array<int, static_cast<size_t>(AeroVariable::kCount)> variables_{};
-  std::vector<int> terms_schedule_;
-  std::vector<int> drag_inputs_schedule_;
-  std::vector<int> drag_schedule_;
+  expr::Schedule terms_schedule_;
+  expr::Schedule drag_inputs_schedule_;
+  expr::Schedule drag_schedule_;
+  expr::Schedule lift_schedule_;
 };
 
 /// Idle and maximum thrust per engine as an expression graph of `mach` and

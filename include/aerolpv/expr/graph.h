@@ -87,6 +87,16 @@ struct EvalOptions {
   Interpolation interpolation = Interpolation::kLinear;
 };
 
+/// A schedule (Graph::schedule) prepared for evaluation: its constant nodes,
+/// written without the per-node dispatch, and the other nodes in order.
+/// Evaluating it gives every node the value the plain schedule gives.
+struct Schedule {
+  std::vector<int> constants;          ///< constant nodes of the schedule
+  std::vector<double> constant_values; ///< their values
+  std::vector<int> nodes;              ///< the other nodes, increasing
+  size_t size() const { return constants.size() + nodes.size(); }
+};
+
 /// The immutable expression graph. Build one with GraphBuilder.
 class Graph {
  public:
@@ -109,7 +119,7 @@ class Graph {
   /// holds one value per variable (variable_names order).
   template <class T>
   void evaluate(std::span<const T> variables, std::span<T> values, const EvalOptions& options = {}) const {
-    for (int i = 0; i < num_nodes(); ++i) values[static_cast<size_t>(i)] = eval_node<T>(i, variables, values, options);
+    for (int i = 0; i < num_nodes(); ++i) eval_node<T>(i, variables, values, options);
   }
 
   /// Evaluates only the nodes listed in `schedule` (increasing indices; the
@@ -117,18 +127,33 @@ class Graph {
   template <class T>
   void evaluate(std::span<const T> variables, std::span<T> values, std::span<const int> schedule,
                 const EvalOptions& options = {}) const {
-    for (int i : schedule) values[static_cast<size_t>(i)] = eval_node<T>(i, variables, values, options);
+    for (int i : schedule) eval_node<T>(i, variables, values, options);
+  }
+
+  /// Evaluates a prepared schedule (prepare()): its constants, then its
+  /// other nodes in order.
+  template <class T>
+  void evaluate(std::span<const T> variables, std::span<T> values, const Schedule& schedule,
+                const EvalOptions& options = {}) const {
+    for (size_t k = 0; k < schedule.constants.size(); ++k) {
+      values[static_cast<size_t>(schedule.constants[k])] = make_constant<T>(schedule.constant_values[k]);
+    }
+    evaluate<T>(variables, values, std::span<const int>(schedule.nodes), options);
   }
 
   /// The nodes `roots` need (themselves included), in increasing index order,
   /// leaving out those `skip` marks as already evaluated (may be empty).
   std::vector<int> schedule(std::span<const int> roots, const std::vector<bool>& skip = {}) const;
+  /// `schedule` split into its constants and the rest (Schedule).
+  Schedule prepare(std::span<const int> schedule) const;
 
  private:
   friend class GraphBuilder;
 
+  /// Evaluates node i into v[i] (in place: no returned temporary to copy).
   template <class T>
-  T eval_node(int i, std::span<const T> vars, std::span<const T> v, const EvalOptions& o) const;
+  [[gnu::always_inline]] inline void eval_node(int i, std::span<const T> vars, std::span<T> v,
+                                               const EvalOptions& o) const;
 
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> args_;
@@ -158,7 +183,7 @@ T constant_like(const T& x, double c) {
 }  // namespace detail
 
 template <class T>
-T Graph::eval_node(int i, std::span<const T> vars, std::span<const T> v, const EvalOptions& o) const {
+inline void Graph::eval_node(int i, std::span<const T> vars, std::span<T> v, const EvalOptions& o) const {
   using std::abs;
   using std::acos;
   using std::asin;
@@ -173,57 +198,80 @@ T Graph::eval_node(int i, std::span<const T> vars, std::span<const T> v, const E
   using std::tan;
   const Node& n = nodes_[static_cast<size_t>(i)];
   auto a = [&](std::uint32_t k) -> const T& { return v[args_[n.first_arg + k]]; };
+  T& out = v[static_cast<size_t>(i)];
   auto val = [&](std::uint32_t k) { return value_of(a(k)); };
   auto flag = [&](bool b) { return detail::constant_like(a(0), b ? 1.0 : 0.0); };
   switch (n.op) {
     case Op::kConstant:
-      return make_constant<T>(n.value);
+      out = make_constant<T>(n.value);
+      return;
     case Op::kVariable:
-      return vars[static_cast<size_t>(n.index)];
+      out = vars[static_cast<size_t>(n.index)];
+      return;
     case Op::kSum: {
       T r = a(0);
       for (std::uint32_t k = 1; k < n.num_args; ++k) r = T(r + a(k));
-      return r;
+      out = r;
+      return;
     }
     case Op::kDifference: {
       T r = a(0);
       for (std::uint32_t k = 1; k < n.num_args; ++k) r = T(r - a(k));
-      return r;
+      out = r;
+      return;
     }
     case Op::kProduct: {
       T r = a(0);
       for (std::uint32_t k = 1; k < n.num_args; ++k) r = T(r * a(k));
-      return r;
+      out = r;
+      return;
     }
     case Op::kQuotient:
-      return T(a(0) / a(1));
+      out = T(a(0) / a(1));
+      return;
     case Op::kNegate:
-      return T(-a(0));
+      out = T(-a(0));
+      return;
     case Op::kPow:
-      if (nodes_[args_[n.first_arg + 1]].op == Op::kConstant) return T(pow(a(0), val(1)));
-      return T(exp(a(1) * log(a(0))));
+      if (nodes_[args_[n.first_arg + 1]].op == Op::kConstant) {
+        out = T(pow(a(0), val(1)));
+        return;
+      }
+      out = T(exp(a(1) * log(a(0))));
+      return;
     case Op::kAbs:
-      return val(0) < 0.0 ? T(-a(0)) : a(0);
+      out = val(0) < 0.0 ? T(-a(0)) : a(0);
+      return;
     case Op::kSqrt:
-      return T(sqrt(a(0)));
+      out = T(sqrt(a(0)));
+      return;
     case Op::kSin:
-      return T(sin(a(0)));
+      out = T(sin(a(0)));
+      return;
     case Op::kCos:
-      return T(cos(a(0)));
+      out = T(cos(a(0)));
+      return;
     case Op::kTan:
-      return T(tan(a(0)));
+      out = T(tan(a(0)));
+      return;
     case Op::kAsin:
-      return T(asin(a(0)));
+      out = T(asin(a(0)));
+      return;
     case Op::kAcos:
-      return T(acos(a(0)));
+      out = T(acos(a(0)));
+      return;
     case Op::kAtan:
-      return T(atan(a(0)));
+      out = T(atan(a(0)));
+      return;
     case Op::kAtan2:
-      return T(atan2(a(0), a(1)));
+      out = T(atan2(a(0), a(1)));
+      return;
     case Op::kExp:
-      return T(exp(a(0)));
+      out = T(exp(a(0)));
+      return;
     case Op::kLog:
-      return T(log(a(0)));
+      out = T(log(a(0)));
+      return;
     case Op::kMin:
     case Op::kMax: {
       std::uint32_t best = 0;
@@ -231,53 +279,71 @@ T Graph::eval_node(int i, std::span<const T> vars, std::span<const T> v, const E
         const bool better = n.op == Op::kMin ? val(k) < val(best) : val(k) > val(best);
         if (better) best = k;
       }
-      return a(best);
+      out = a(best);
+      return;
     }
     case Op::kAverage: {
       T r = a(0);
       for (std::uint32_t k = 1; k < n.num_args; ++k) r = T(r + a(k));
-      return T(r / static_cast<double>(n.num_args));
+      out = T(r / static_cast<double>(n.num_args));
+      return;
     }
     case Op::kLess:
-      return flag(val(0) < val(1));
+      out = flag(val(0) < val(1));
+      return;
     case Op::kLessEqual:
-      return flag(val(0) <= val(1));
+      out = flag(val(0) <= val(1));
+      return;
     case Op::kGreater:
-      return flag(val(0) > val(1));
+      out = flag(val(0) > val(1));
+      return;
     case Op::kGreaterEqual:
-      return flag(val(0) >= val(1));
+      out = flag(val(0) >= val(1));
+      return;
     case Op::kEqual:
-      return flag(val(0) == val(1));
+      out = flag(val(0) == val(1));
+      return;
     case Op::kNotEqual:
-      return flag(val(0) != val(1));
+      out = flag(val(0) != val(1));
+      return;
     case Op::kAnd: {
       bool all = true;
       for (std::uint32_t k = 0; k < n.num_args; ++k) all = all && val(k) != 0.0;
-      return flag(all);
+      out = flag(all);
+      return;
     }
     case Op::kOr: {
       bool any = false;
       for (std::uint32_t k = 0; k < n.num_args; ++k) any = any || val(k) != 0.0;
-      return flag(any);
+      out = flag(any);
+      return;
     }
     case Op::kNot:
-      return flag(val(0) == 0.0);
+      out = flag(val(0) == 0.0);
+      return;
     case Op::kIfThen:
-      return val(0) != 0.0 ? a(1) : a(2);
+      out = val(0) != 0.0 ? a(1) : a(2);
+      return;
     case Op::kSign:
-      return detail::constant_like(a(0), static_cast<double>((val(0) > 0.0) - (val(0) < 0.0)));
+      out = detail::constant_like(a(0), static_cast<double>((val(0) > 0.0) - (val(0) < 0.0)));
+      return;
     case Op::kFloor:
-      return detail::constant_like(a(0), std::floor(val(0)));
+      out = detail::constant_like(a(0), std::floor(val(0)));
+      return;
     case Op::kCeil:
-      return detail::constant_like(a(0), std::ceil(val(0)));
+      out = detail::constant_like(a(0), std::ceil(val(0)));
+      return;
     case Op::kTable1:
-      return tables1d_[static_cast<size_t>(n.index)](a(0), o.counter, o.interpolation);
+      out = tables1d_[static_cast<size_t>(n.index)](a(0), o.counter, o.interpolation);
+      return;
     case Op::kTable2:
-      return tables2d_[static_cast<size_t>(n.index)](a(0), a(1), o.counter, o.interpolation);
+      out = tables2d_[static_cast<size_t>(n.index)](a(0), a(1), o.counter, o.interpolation);
+      return;
     case Op::kTable3:
-      return tables3d_[static_cast<size_t>(n.index)](a(0), a(1), a(2), o.counter, o.interpolation);
+      out = tables3d_[static_cast<size_t>(n.index)](a(0), a(1), a(2), o.counter, o.interpolation);
+      return;
   }
-  return make_constant<T>(std::nan(""));  // unreachable: every Op is handled above
+  out = make_constant<T>(std::nan(""));  // unreachable: every Op is handled above
 }
 
 }  // namespace aerolpv::expr

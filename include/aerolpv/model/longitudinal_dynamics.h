@@ -170,7 +170,7 @@ StateVector<T> longitudinal_derivatives_with(const Aircraft& ac, const AeroOptio
   const double ceps = std::cos(p.thrust_inclination_rad), seps = std::sin(p.thrust_inclination_rad);
   const T thrust_total = static_cast<double>(p.engines) * thrust;
 
-  const AeroCondition<T> cond{alpha, q, speed, altitude, mach, u(I::kElevator), u(I::kStabilizer)};
+  const AeroCondition<T> cond{alpha, q, speed, altitude, mach, u(I::kElevator), u(I::kStabilizer), atm.density_kg_m3};
   const AeroTerms<T> at = aero_terms(ac, opt, cond, counter);
 
   // alpha' = P - Q CL (eq. 15 with the aerodynamic part written via CL);

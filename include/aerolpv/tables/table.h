@@ -147,6 +147,14 @@ struct Axis {
     if (x != x) return {0, false, false};
     if (x <= breakpoints.front()) return {0, x < breakpoints.front(), false};
     if (x >= breakpoints.back()) return {n - 2, false, x > breakpoints.back()};
+    if (n <= 32) {
+      // The segment is the count of breakpoints <= x, less one (what
+      // upper_bound gives): without branches, faster on the short axes of
+      // aircraft data.
+      int count = 0;
+      for (int k = 1; k < n - 1; ++k) count += breakpoints[static_cast<size_t>(k)] <= x;
+      return {count, false, false};
+    }
     const auto it = std::upper_bound(breakpoints.begin(), breakpoints.end(), x);
     return {static_cast<int>(it - breakpoints.begin()) - 1, false, false};
   }

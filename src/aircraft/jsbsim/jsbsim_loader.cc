@@ -606,9 +606,8 @@ Aircraft Importer::run() {
   {
     const double alpha0 = 0.05, speed = 150.0, h = 3000.0;
     const AtmosphereState<double> atm = isa(h);
-    std::vector<double> vars = aero->variables<double>(alpha0, 0.0, speed, h, speed / atm.speed_of_sound_m_s, 0.0, 0.0);
-    std::vector<double> v(static_cast<size_t>(g.num_nodes()));
-    g.evaluate<double>(vars, v);
+    const std::vector<double> v = aero->evaluate_all(
+        {alpha0, 0.0, speed, h, speed / atm.speed_of_sound_m_s, 0.0, 0.0, atm.density_kg_m3});
     for (const auto& [name, node] : g.outputs()) {
       if (name.rfind("lateral_", 0) != 0) continue;
       const double value = v[static_cast<size_t>(node)];

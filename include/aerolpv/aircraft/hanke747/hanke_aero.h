@@ -175,12 +175,11 @@ class HankeAero final : public AeroModelFor<HankeAero> {
   return cd;
 }
 
-  double lift_estimate(const AircraftParams& p, double alpha_rad, double, double, double mach) const override {
-    return tables_.cl_basic(alpha_rad * units::kRadToDeg + p.alpha_w_offset_rad * units::kRadToDeg, mach);
+  double lift_estimate(const AircraftParams& p, const AeroCondition<double>& c) const override {
+    return tables_.cl_basic(c.alpha_rad * units::kRadToDeg + p.alpha_w_offset_rad * units::kRadToDeg, c.mach);
   }
-  double drag_estimate(const AircraftParams&, double cl, double, double, double, double mach,
-                       double) const override {
-    return tables_.cd_mach(cl, mach);
+  double drag_estimate(const AircraftParams&, const AeroCondition<double>& c, double cl, double) const override {
+    return tables_.cd_mach(cl, c.mach);
   }
 
  private:

@@ -10,12 +10,16 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "aircraft/jsbsim_reference_jets.h"
 #include "aerolpv/aircraft/jsbsim_loader.h"
+#include "aerolpv/atmosphere/isa.h"
+#include "aerolpv/expr/expression_aero.h"
+#include "aerolpv/model/aerodynamics.h"
 #include "aerolpv/core/units.h"
 #include "aerolpv/model/longitudinal_dynamics.h"
 #include "aerolpv/trim/trim_request.h"
@@ -76,6 +80,76 @@ Aircraft load(const Jet& jet, double fuel_fraction) {
   c.fuel_fraction = fuel_fraction;
   c.properties = jet.given;
   return load_jsbsim_aircraft(jet_file(jet.name), c);
+}
+
+/// Every node of `m`'s graph at condition `c` with the late variables given,
+/// by the plain evaluation of the whole graph in node order (Graph::evaluate
+/// without a schedule), with the dynamic pressure and density from the ISA
+/// at c's altitude.
+template <class T>
+std::vector<T> whole_graph(const ExpressionAero& m, const AeroCondition<T>& c, const T& alpha_dot, const T& nz,
+                           const T& cl) {
+  const expr::Graph& g = m.graph();
+  std::vector<T> vars(static_cast<size_t>(g.num_variables()), make_constant<T>(0.0) * c.mach);
+  auto set = [&](AeroVariable v, const T& x) {
+    if (const int i = m.variable_index(v); i >= 0) vars[static_cast<size_t>(i)] = x;
+  };
+  const AtmosphereState<T> atm = isa(c.altitude_m);
+  set(AeroVariable::kAlphaRad, c.alpha_rad);
+  set(AeroVariable::kPitchRateRadS, c.q_rad_s);
+  set(AeroVariable::kSpeedMS, c.speed_m_s);
+  set(AeroVariable::kAltitudeM, c.altitude_m);
+  set(AeroVariable::kMach, c.mach);
+  set(AeroVariable::kDynamicPressurePa, T(0.5 * atm.density_kg_m3 * c.speed_m_s * c.speed_m_s));
+  set(AeroVariable::kDensityKgM3, atm.density_kg_m3);
+  set(AeroVariable::kElevatorRad, c.elevator_rad);
+  set(AeroVariable::kStabilizerRad, c.stabilizer_rad);
+  set(AeroVariable::kAlphaDotRadS, alpha_dot);
+  set(AeroVariable::kLoadFactor, nz);
+  set(AeroVariable::kLiftCoefficient, cl);
+  std::vector<T> v(static_cast<size_t>(g.num_nodes()), make_constant<T>(0.0) * c.mach);
+  g.evaluate<T>(vars, v);
+  return v;
+}
+
+// The model's evaluation (its schedules, constants written without dispatch,
+// the stack workspace and the density handed in) gives bit for bit the
+// values and AD derivatives of evaluating the whole graph plainly, for every
+// jet, in and outside its data.
+TEST(JsbsimReference, ScheduledEvaluationEqualsTheWholeGraphBitForBit) {
+  using Ad = AutoDiffN<3>;
+  for (const Jet& jet : jets()) {
+    const Aircraft ac = load(jet, 0.5);
+    const ExpressionAero& m = *expression_aero_of(ac);
+    for (const auto& [alpha_deg, speed, h, elevator_deg] :
+         {std::tuple{2.5, 230.0, 10000.0, -3.0}, std::tuple{-8.0, 120.0, 500.0, 5.0},
+          std::tuple{40.0, 300.0, 14000.0, -20.0}}) {
+      const std::string at = std::string(jet.name) + " alpha " + std::to_string(alpha_deg);
+      const double mach = speed / isa(h).speed_of_sound_m_s;
+      const Ad alpha = make_variable<Ad>(alpha_deg * units::kDegToRad, 3, 0);
+      const Ad elevator = make_variable<Ad>(elevator_deg * units::kDegToRad, 3, 1);
+      const Ad q = make_variable<Ad>(0.01, 3, 2);
+      const AeroCondition<Ad> c{alpha, q, Ad(speed), Ad(h), Ad(mach), elevator, Ad(0.0), Ad(isa(h).density_kg_m3)};
+      const Ad alpha_dot = 0.02 * alpha, nz = 1.0 + 0.1 * q, cl = 0.3 + alpha;
+      const std::vector<Ad> v = whole_graph<Ad>(m, c, alpha_dot, nz, cl);
+      auto node = [&](AeroOutput o) { return v[static_cast<size_t>(m.output_node(o))]; };
+      auto same = [&](const Ad& x, const Ad& y, const char* what) {
+        EXPECT_EQ(x.value(), y.value()) << at << " " << what;
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(x.derivatives()(k), y.derivatives()(k)) << at << " " << what << " d" << k;
+      };
+      const AeroTerms<Ad> t = aero_terms(ac, AeroOptions{}, c);
+      same(t.cl_static, node(AeroOutput::kClStatic), "cl_static");
+      same(t.dcl_dalphadot, node(AeroOutput::kDclDalphadot), "dcl_dalphadot");
+      same(t.cm_static, node(AeroOutput::kCmStatic), "cm_static");
+      same(t.dcm_dalphadot, node(AeroOutput::kDcmDalphadot), "dcm_dalphadot");
+      same(drag_after_lift(ac, AeroOptions{}, c, cl, cl, alpha_dot, nz), node(AeroOutput::kCd), "cd");
+      // The values alone, and the trim's lift estimate (q and controls zero).
+      const AeroCondition<double> cd{value_of(alpha), 0.0, speed, h, mach, 0.0, 0.0, isa(h).density_kg_m3};
+      const std::vector<double> vd = whole_graph<double>(m, cd, 0.0, 1.0, 0.5);
+      EXPECT_EQ(m.lift_estimate(ac.params, cd), vd[static_cast<size_t>(m.output_node(AeroOutput::kClStatic))]) << at;
+      EXPECT_EQ(m.drag_estimate(ac.params, cd, 0.5, 1.0), vd[static_cast<size_t>(m.output_node(AeroOutput::kCd))]) << at;
+    }
+  }
 }
 
 TEST(JsbsimReference, MassAndBalanceMatchJsbsim) {

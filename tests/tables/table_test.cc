@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/tables/table_csv.h"
@@ -58,6 +61,31 @@ TEST(TableLookup, AutoDiffGivesTheSegmentSlope) {
   // Clamped: zero derivative.
   AutoDiffXd rc = make_variable<AutoDiffXd>(9.0, 1, 0);
   EXPECT_EQ(t(rc, AutoDiffXd(12.0)).derivatives()(0), 0.0);
+}
+
+// The segment search (a branch-free count on short axes, a binary search on
+// long ones) gives upper_bound's segment for every argument: at, between and
+// beyond the breakpoints, on axes of 2 to 40 breakpoints.
+TEST(TableLookup, SegmentSearchEqualsUpperBound) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(0.01, 3.0);
+  for (int n = 2; n <= 40; ++n) {
+    Axis axis{"x", {}};
+    double b = -5.0;
+    for (int k = 0; k < n; ++k) axis.breakpoints.push_back(b += step(rng));
+    std::vector<double> xs = axis.breakpoints;
+    std::uniform_real_distribution<double> anywhere(axis.lo() - 2.0, axis.hi() + 2.0);
+    for (int k = 0; k < 200; ++k) xs.push_back(anywhere(rng));
+    for (double x : xs) {
+      const Axis::Segment s = axis.find(x);
+      int expected = static_cast<int>(std::upper_bound(axis.breakpoints.begin(), axis.breakpoints.end(), x) -
+                                      axis.breakpoints.begin()) - 1;
+      expected = std::clamp(expected, 0, n - 2);
+      EXPECT_EQ(s.index, expected) << "n " << n << " x " << x;
+      EXPECT_EQ(s.below, x < axis.lo());
+      EXPECT_EQ(s.above, x > axis.hi());
+    }
+  }
 }
 
 TEST(TableCsv, ParsesTwoDimensionalTableWithComments) {

@@ -138,7 +138,7 @@ struct Axis {
     bool below;
     bool above;
   };
-  Segment find(double x) const {
+  [[gnu::always_inline]] Segment find(double x) const {
     const int n = static_cast<int>(breakpoints.size());
     if (n < 2) return {0, x < breakpoints.front(), x > breakpoints.front()};
     // NaN fails every comparison below (std::upper_bound would return end()
@@ -198,7 +198,7 @@ void note_kink(LookupCounter& counter, const std::string& table, const Axis& axi
 
 /// Interpolation weight t in [0, 1] within segment s (0 or 1 when clamped).
 template <class T>
-T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
+[[gnu::always_inline]] inline T segment_weight(const Axis& axis, const Axis::Segment& s, const T& x) {
   // Held ends: a zero derivative of the argument's shape (0 * x keeps the
   // derivative vector's size for dynamically sized AD scalars).
   if (axis.breakpoints.size() < 2 || s.below) return x * 0.0;
@@ -228,7 +228,7 @@ inline double lerp_value(double a, double b, double t) {
 /// a lookup at the last breakpoint or beyond returns the data) and, for AD
 /// scalars, the derivative of the segment, (b - a)' t + (b - a) t' + a'.
 template <class A, class T>
-T lerp(const A& a, const A& b, const T& t) {
+[[gnu::always_inline]] inline T lerp(const A& a, const A& b, const T& t) {
   if constexpr (std::is_same_v<T, double>) {
     return lerp_value(a, b, t);
   } else {

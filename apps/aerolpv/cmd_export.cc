@@ -19,19 +19,6 @@
 #include "cli_common.h"
 
 namespace aerolpv::cli {
-namespace {
-
-/// The level trim's alpha at (V, h) with the stabilizer at 0 (the Function
-/// Substitution trim point of an aircraft without a stabilizer), or
-/// `fallback` when there is none (the model then says why it cannot build).
-double level_trim_alpha_rad(const Aircraft& ac, const AeroOptions& aero, double speed_m_s, double altitude_m,
-                            double fallback) {
-  const TrimResult t = trim_conventional(ac, aero, speed_m_s, altitude_m, 0.0, FixedEffector::kStabilizer, 0.0);
-  return t.converged ? t.state.alpha_rad : fallback;
-}
-
-}  // namespace
-
 Command register_export(CLI::App& app) {
   struct Args {
     AircraftOptions aircraft;
@@ -63,7 +50,10 @@ Command register_export(CLI::App& app) {
     const AeroOptions aero = args->aircraft.aero_options();
     ModelFactoryOptions mf = args->model_flags->options_at(FlightPoint{});
     if (!ac->effectors.stabilizer && trim_alpha->count() == 0) {
-      mf.trim_alpha_rad = level_trim_alpha_rad(*ac, aero, mf.trim_speed_m_s, mf.trim_altitude_m, mf.trim_alpha_rad);
+      // The level trim's alpha at (V, h) is the Function Substitution trim
+      // point; when there is none, the model says why it cannot build.
+      const TrimResult level = trim_level_start(*ac, aero, mf.trim_alpha_rad, mf.trim_speed_m_s, mf.trim_altitude_m);
+      if (level.converged) mf.trim_alpha_rad = level.state.alpha_rad;
     }
     const LpvExportSummary s = export_model(args->model, ac, aero, mf, format, args->out);
     if (args->json) {

@@ -545,8 +545,8 @@ void bind_qlpv(py::module_& m) {
           o.trim_alpha_rad = finite("trim_alpha_deg", *trim_alpha_deg) * kDegToRad;
         } else if (!a.get().effectors.stabilizer) {
           // No stabilizer: the level trim at (V, h) is the equilibrium.
-          const TrimResult level = trim_conventional(a.get(), to_aero(aero), trim_speed_m_s, trim_altitude_m, 0.0,
-                                                     FixedEffector::kStabilizer, 0.0);
+          const TrimResult level =
+              trim_level_start(a.get(), to_aero(aero), o.trim_alpha_rad, trim_speed_m_s, trim_altitude_m);
           if (level.converged) o.trim_alpha_rad = level.state.alpha_rad;
         }
         FunctionDecompositionOptions& d = o.decomposition;

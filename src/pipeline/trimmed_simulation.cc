@@ -24,13 +24,8 @@ std::string trim_problems(const TrimResult& trim) {
 
 TrimResult trim_start(const Aircraft& aircraft, const AeroOptions& aero, const FlightPoint& start,
                       UnacceptableStart policy) {
-  // An aircraft without a stabilizer cannot be trimmed at a given alpha in
-  // level flight (two effectors for three equations): it starts from the
-  // level trim at (V, h), the elevator trimming, and alpha is the trim's.
-  TrimResult trim = aircraft.effectors.stabilizer
-                        ? trim_level_flight(aircraft, aero, start.alpha_rad, start.speed_m_s, start.altitude_m)
-                        : trim_conventional(aircraft, aero, start.speed_m_s, start.altitude_m, 0.0,
-                                            FixedEffector::kStabilizer, 0.0);
+  // Without a stabilizer the start's alpha is the level trim's (trim_level_start).
+  TrimResult trim = trim_level_start(aircraft, aero, start.alpha_rad, start.speed_m_s, start.altitude_m);
   const bool reject = !trim.converged || (!trim.acceptable && policy == UnacceptableStart::kReject);
   if (reject) {
     throw InputError(fmt::format("cannot start: the trim at alpha {:.6g} deg, {:.6g} m/s, {:.6g} m is not {}: {}",

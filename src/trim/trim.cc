@@ -212,6 +212,12 @@ void check_trim_limits(const Aircraft& ac, TrimResult& r) {
   check("thrust_idle", "thrust_max", r.controls.thrust_n, tl.idle_n, tl.max_n, "N");
   check("alpha_min", "alpha_max", r.state.alpha_rad * kRadToDeg, l.alpha_min_rad * kRadToDeg,
         l.alpha_max_rad * kRadToDeg, "deg");
+  // The structural envelope of every trim mode: an at-alpha trim's n is what
+  // the lift gives; a pull-up's given n is checked on input, and its n
+  // recomputed from q may differ from it in the last bits (hence 1e-12 g).
+  const double n = r.load_factor, tol = 1e-12;
+  if (n < kMinLoadFactor - tol) r.violations.push_back({"load_factor_min", n, kMinLoadFactor, kMinLoadFactor - n, "g"});
+  if (n > kMaxLoadFactor + tol) r.violations.push_back({"load_factor_max", n, kMaxLoadFactor, n - kMaxLoadFactor, "g"});
   r.acceptable = r.converged && r.violations.empty();
 }
 
@@ -279,16 +285,6 @@ TrimResult trim_at_alpha(const Aircraft& ac, const AeroOptions& aero, double alp
                                                              make_cold, options);
   TrimResult r = trim_internal::finish_result(ac, aero, prob, o, TrimMode::kAtAlpha);
   r.fixed_effector = FixedEffector::kStabilizer;
-  if (r.load_factor > kMaxLoadFactor) {
-    r.violations.push_back({"load_factor_max", r.load_factor, kMaxLoadFactor, r.load_factor - kMaxLoadFactor, "g"});
-  }
-  if (r.load_factor < kMinLoadFactor) {
-    r.violations.push_back({"load_factor_min", r.load_factor, kMinLoadFactor, kMinLoadFactor - r.load_factor, "g"});
-  }
-  if (r.acceptable && !r.violations.empty()) {
-    r.acceptable = false;
-    r.message = fmt::format("converged outside the limits ({} violated)", r.violations.size());
-  }
   return r;
 }
 
@@ -307,6 +303,12 @@ TrimResult trim_conventional(const Aircraft& ac, const AeroOptions& aero, double
   require_effector_value(ac, fixed, fixed_value_rad);
   return solve_alpha_free(ac, aero, speed_m_s, altitude_m, gamma_rad, 0.0, fixed, fixed_value_rad,
                           gamma_rad == 0.0 ? TrimMode::kConventional : TrimMode::kClimb, options);
+}
+
+TrimResult trim_level_start(const Aircraft& ac, const AeroOptions& aero, double alpha_rad, double speed_m_s,
+                            double altitude_m, const TrimOptions& options) {
+  if (ac.effectors.stabilizer) return trim_level_flight(ac, aero, alpha_rad, speed_m_s, altitude_m, options);
+  return trim_conventional(ac, aero, speed_m_s, altitude_m, 0.0, FixedEffector::kStabilizer, 0.0, options);
 }
 
 TrimResult trim_climb(const Aircraft& ac, const AeroOptions& aero, double speed_m_s,

@@ -36,6 +36,19 @@ std::shared_ptr<const Aircraft> jsbsim_737() {
 
 constexpr double kSpeed = 200.0, kAltitude = 7000.0;
 
+/// The load factor the forces normal to the flight path give at a level
+/// trim, n = (L + T sin(alpha + eps)) / W, from the right-hand side's own
+/// lift (FlightQuantities: n_z = L / W): independent of the trim's n, which
+/// is computed from q (n = 1 + q V / g).
+double load_factor_of(const Aircraft& ac, const TrimResult& t) {
+  FlightQuantities<double> q;
+  (void)longitudinal_derivatives<double>(ac, AeroOptions{}, t.state.to_vector(), t.controls.to_vector(), nullptr, &q);
+  const AircraftParams& p = ac.params;
+  const double thrust_total = p.engines * t.controls.thrust_n;
+  return q.load_factor + thrust_total * std::sin(t.state.alpha_rad + p.thrust_inclination_rad) /
+                             (p.mass_kg * units::kStandardGravity);
+}
+
 TEST(NoStabilizerFamily, AtAlphaIsThePullUpTrimAtItsLoadFactor) {
   const Aircraft& ac = *jsbsim_737();
   ASSERT_FALSE(ac.effectors.stabilizer);
@@ -54,6 +67,51 @@ TEST(NoStabilizerFamily, AtAlphaIsThePullUpTrimAtItsLoadFactor) {
     EXPECT_NEAR(pu.controls.elevator_rad, at.controls.elevator_rad, 1e-8) << alpha_deg;
     EXPECT_NEAR(pu.controls.thrust_n, at.controls.thrust_n, 1e-6 * at.controls.thrust_n) << alpha_deg;
   }
+}
+
+// The load factors [-1, 4] g bound every trim mode (check_trim_limits): an
+// at-alpha trim whose lift gives more than 4 g converges and is reported
+// outside the limits, with the load factor the lift gives (n = L / W); a
+// pull-up at exactly 4 g or -1 g is not.
+TEST(NoStabilizerFamily, LoadFactorsBeyondTheEnvelopeAreViolationsOfEveryMode) {
+  const Aircraft& ac = *jsbsim_737();
+  const double speed = 250.0, h = 3000.0, alpha = 12.0 * kDegToRad;
+  const TrimResult at = trim_at_alpha(ac, AeroOptions{}, alpha, speed, h);
+  ASSERT_TRUE(at.converged) << at.message;
+  ASSERT_GT(at.load_factor, 4.0);
+  const double n_lift = load_factor_of(ac, at);
+  EXPECT_NEAR(at.load_factor, n_lift, 1e-9 * n_lift);
+  EXPECT_FALSE(at.acceptable);
+  bool found = false;
+  for (const TrimLimitViolation& v : at.violations) {
+    if (v.limit != "load_factor_max") continue;
+    found = true;
+    EXPECT_EQ(v.bound, 4.0);
+    EXPECT_NEAR(v.excess, at.load_factor - 4.0, 1e-15);
+  }
+  EXPECT_TRUE(found) << at.message;
+  EXPECT_NE(at.message.find("outside the limits"), std::string::npos) << at.message;
+  for (double n : {4.0, -1.0}) {
+    const TrimResult pu = trim_pull_up(ac, AeroOptions{}, 150.0, h, 0.0, n, FixedEffector::kStabilizer, 0.0);
+    for (const TrimLimitViolation& v : pu.violations) EXPECT_EQ(v.limit.rfind("load_factor", 0), std::string::npos) << n;
+  }
+}
+
+// trim_level_start: the paper's trim at alpha with a stabilizer, the level
+// trim by the elevator without one (alpha then not used).
+TEST(NoStabilizerFamily, TheLevelStartIsThePapersTrimOrTheElevatorsLevelTrim) {
+  const Aircraft& b737 = *jsbsim_737();
+  const TrimResult s737 = trim_level_start(b737, AeroOptions{}, 9.0 * kDegToRad, kSpeed, kAltitude);
+  const TrimResult c737 = trim_conventional(b737, AeroOptions{}, kSpeed, kAltitude, 0.0, FixedEffector::kStabilizer, 0.0);
+  ASSERT_TRUE(s737.converged) << s737.message;
+  EXPECT_EQ(s737.state.alpha_rad, c737.state.alpha_rad);
+  EXPECT_EQ(s737.controls.elevator_rad, c737.controls.elevator_rad);
+  EXPECT_EQ(s737.mode, TrimMode::kConventional);
+  const Aircraft& b747 = *test::b747();
+  const TrimResult s747 = trim_level_start(b747, AeroOptions{}, 3.0 * kDegToRad, 203.0, 7000.0);
+  ASSERT_TRUE(s747.converged) << s747.message;
+  EXPECT_EQ(s747.state.alpha_rad, 3.0 * kDegToRad);
+  EXPECT_EQ(s747.mode, TrimMode::kPaper);
 }
 
 TEST(NoStabilizerFamily, AtTheLevelTrimsAlphaItIsTheLevelTrim) {

@@ -219,6 +219,18 @@ TrimResult trim_conventional(const Aircraft& ac, const AeroOptions& aero, double
                              double altitude_m, double gamma_rad, FixedEffector fixed,
                              double fixed_value_rad, const TrimOptions& options = {});
 
+/// The level flight an aircraft starts from at `(V, h)`: for an aircraft
+/// with a stabilizer the paper's level trim at `alpha_rad`
+/// (trim_level_flight); for one without, the level trim with the elevator
+/// trimming and the stabilizer at 0 (trim_conventional), whose alpha is
+/// fixed by V and h (two pitch controls, the elevator and the thrust, for
+/// three equations), so `alpha_rad` is not used. The one place this rule is
+/// written: a simulation's start, the Function Substitution trim point of the
+/// CLI and of Python.
+/// @throws InputError as the trim it calls.
+TrimResult trim_level_start(const Aircraft& ac, const AeroOptions& aero, double alpha_rad, double speed_m_s,
+                            double altitude_m, const TrimOptions& options = {});
+
 /// Climb (gamma > 0) or descent (gamma < 0) at constant speed: the same
 /// equations as trim_conventional; the result reports h' = V sin(gamma) in
 /// `climb_rate_m_s` and has mode kClimb.
@@ -243,8 +255,9 @@ double pull_up_pitch_rate(double load_factor, double speed_m_s, double gamma_rad
 /// Load factor of a pull-up at pitch rate `q`: n = cos gamma + q V / g.
 double pull_up_load_factor(double pitch_rate_rad_s, double speed_m_s, double gamma_rad);
 
-/// Checks the controls and alpha of a trim against the aircraft limits and
-/// the thrust available; fills `violations`, `thrust_*`, `acceptable`.
+/// Checks the controls, alpha and the load factor of a trim against the
+/// aircraft limits, the thrust available and the load factors [-1, 4] g;
+/// fills `violations`, `thrust_*`, `acceptable`.
 void check_trim_limits(const Aircraft& ac, TrimResult& result);
 
 /// Throws InputError unless `(alpha, V, h)` lie in the model's range (the

@@ -57,6 +57,9 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # CMake package in Debian, so found by name).
 # pugixml (libpugixml-dev, MIT): the XML parser of the JSBSim aircraft importer.
 find_package(pugixml 1.11 REQUIRED)
+# zlib (zlib1g-dev, which libmatio-dev needs anyway): inflating a .mat file's
+# compressed variables to check their structure before matio reads them.
+find_package(ZLIB REQUIRED)
 find_path(DSDP_INCLUDE_DIR dsdp/dsdp5.h REQUIRED)
 find_library(DSDP_LIBRARY dsdp REQUIRED)
 
@@ -113,7 +116,7 @@ target_include_directories(aerolpv PUBLIC
 target_compile_features(aerolpv PUBLIC cxx_std_20)
 target_link_libraries(aerolpv
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO pugixml::pugixml ${DSDP_LIBRARY})
+  PRIVATE OpenMP::OpenMP_CXX PkgConfig::CLP PkgConfig::MATIO pugixml::pugixml ZLIB::ZLIB ${DSDP_LIBRARY})
 target_include_directories(aerolpv SYSTEM PRIVATE ${DSDP_INCLUDE_DIR})
 target_compile_options(aerolpv PRIVATE ${AEROLPV_WARNINGS})
 aerolpv_precompile(aerolpv)

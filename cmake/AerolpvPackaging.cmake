@@ -75,7 +75,7 @@ endif()
 # What find_package(aerolpv) finds again (aerolpvConfig.cmake), and libdsdp-dev,
 # whose /usr/lib/libdsdp.so the exported target names for linking.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "g++, cmake, pkg-config, libeigen3-dev, libboost-dev, libfmt-dev, nlohmann-json3-dev, coinor-libclp-dev, libmatio-dev, libdsdp-dev")
+    "g++, cmake, pkg-config, libeigen3-dev, libboost-dev, libfmt-dev, nlohmann-json3-dev, coinor-libclp-dev, libmatio-dev, libdsdp-dev, libpugixml-dev, zlib1g-dev")
 
 # /usr/share/doc/aerolpv (Debian policy 12.5, 12.7): copyright as is, the
 # two changelogs compressed with gzip -9n (no name, no time stamp), at build time.

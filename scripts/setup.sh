@@ -27,6 +27,7 @@ PACKAGES=(
   nlohmann-json3-dev  # find_package(nlohmann_json): aircraft files, JSON output
   libmatio-dev        # pkg_check_modules(MATIO): the MATLAB .mat export
   libpugixml-dev      # find_package(pugixml): the XML parser of the JSBSim aircraft importer (src/aircraft/jsbsim)
+  zlib1g-dev          # find_package(ZLIB): inflating a .mat file's variables to check their structure (src/io/mat_v5_structure.cc)
   # SDP solver (LPV analysis and synthesis) and the second solvers the tests check it against
   libdsdp-dev         # find_library(dsdp): the SDP solver behind sdp/
   libopenblas0-pthread  # the BLAS/LAPACK of DSDP and csdp: with the reference BLAS LpvSynthesis.ClosedLoopAlongRhoEqualsSinT fails, with ATLAS csdp exits 3 (docs/dependencies.md)

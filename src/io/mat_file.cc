@@ -12,6 +12,7 @@
 
 #include "aerolpv/core/error.h"
 #include "aerolpv/io/atomic_file.h"
+#include "aerolpv/io/mat_v5_structure.h"
 
 namespace aerolpv {
 // Named, not anonymous: the Impl structs below hold these types (an
@@ -321,6 +322,8 @@ MatFileReader::MatFileReader(const fs::path& path, const std::string& what) : im
   if (fs::file_size(path, ec) > (1ull << 30)) {
     throw DataError(fmt::format("{}: larger than the 1 GiB allowed for {}", path.string(), what));
   }
+  // matio trusts a variable's declared sizes: check them first.
+  check_mat_v5_structure(path);
   impl_->file.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (!impl_->file.mat) throw DataError(fmt::format("{}: cannot open as a .mat file", path.string()));
   impl_->reader = std::make_unique<Reader>(impl_->file.mat, path);

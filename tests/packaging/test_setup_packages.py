@@ -38,6 +38,7 @@ EVIDENCE = {
     "nlohmann-json3-dev": ("CMakeLists.txt", r"find_package\(nlohmann_json "),
     "libmatio-dev": ("CMakeLists.txt", r"pkg_check_modules\(MATIO .* matio\)"),
     "libpugixml-dev": ("CMakeLists.txt", r"find_package\(pugixml "),
+    "zlib1g-dev": ("CMakeLists.txt", r"find_package\(ZLIB REQUIRED\)"),
     "libdsdp-dev": ("CMakeLists.txt", r"find_library\(DSDP_LIBRARY dsdp "),
     # The BLAS/LAPACK that DSDP and csdp load: the SDP tests were checked with it (docs/dependencies.md).
     "libopenblas0-pthread": ("tests/lpv/lpv_synthesis_test.cc", r"TEST\(LpvSynthesis, ClosedLoopAlongRhoEqualsSinT\)"),
@@ -89,6 +90,7 @@ CMAKE_PACKAGES = {
     "python3": ["python3"],
     "help2man": ["help2man"],
     "pugixml": ["libpugixml-dev"],  # MIT; the JSBSim aircraft importer (docs/licences.md)
+    "ZLIB": ["zlib1g-dev"],  # Zlib licence; the .mat structure check (docs/licences.md)
     "aerolpv": None,
 }
 

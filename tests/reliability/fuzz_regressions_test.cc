@@ -4,6 +4,7 @@
 // a hang or another exception type. docs/reliability.md has the fuzz runs.
 #include <sys/stat.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -14,10 +15,12 @@
 #include "aerolpv/core/error.h"
 #include "aerolpv/io/lpv_export.h"
 #include "aerolpv/io/mat_export.h"
+#include "aerolpv/io/mat_v5_structure.h"
 #include "aerolpv/sim/signals.h"
 #include "aerolpv/tables/table_csv.h"
 #include "aerolpv/trim/grid_range.h"
 #include "reliability/cli_process.h"
+#include "test_utilities/temp_dir.h"
 
 namespace aerolpv {
 namespace {
@@ -219,6 +222,94 @@ TEST(ReliabilityFuzzRegressions, LpvMatWithAnImpossibleSizeIsADataError) {
 TEST(ReliabilityFuzzRegressions, LpvMatTextLongerThanItsBufferIsADataError) {
   const fs::path file = fs::path(AEROLPV_TEST_FIXTURE_DIR) / "fuzz" / "lpv_mat_text_past_buffer.mat";
   EXPECT_THROW((void)read_lpv_mat(file), DataError);
+}
+
+/// Little-endian bytes of a 32-bit word.
+void put32(std::string& s, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) s.push_back(static_cast<char>((v >> (8 * k)) & 0xffu));
+}
+
+/// An miMATRIX element of a 1 x `cells` cell array named "x" holding no cell
+/// data, as MAT 5 lays it out (MATLAB's "MAT-File Format"): array flags
+/// (class 1, cell), dimensions, a small-format name.
+std::string cell_matrix_element(std::uint32_t cells) {
+  std::string body;
+  put32(body, 6);  // miUINT32, 8 bytes: the array flags
+  put32(body, 8);
+  put32(body, 1);  // mxCELL_CLASS
+  put32(body, 0);
+  put32(body, 5);  // miINT32, 8 bytes: the dimensions
+  put32(body, 8);
+  put32(body, 1);
+  put32(body, cells);
+  put32(body, (1u << 16) | 1u);  // small element: miINT8, 1 byte, "x"
+  body += std::string("x\0\0\0", 4);
+  std::string e;
+  put32(e, 14);  // miMATRIX
+  put32(e, static_cast<std::uint32_t>(body.size()));
+  return e + body;
+}
+
+/// The 128-byte MAT 5 header (version 0x0100, little-endian 'IM').
+std::string mat5_header() {
+  std::string h = "MATLAB 5.0 MAT-file, crafted by aerolpv's tests";
+  h.resize(124, ' ');
+  h += std::string("\x00\x01", 2);
+  h += "IM";
+  return h;
+}
+
+/// `data` as a zlib stream of one stored (uncompressed) deflate block, with
+/// its Adler-32: what an miCOMPRESSED element holds, without a compressor.
+std::string zlib_stored(const std::string& data) {
+  std::string z("\x78\x01", 2);
+  z.push_back('\x01');  // final block, stored
+  const auto len = static_cast<std::uint16_t>(data.size());
+  z.push_back(static_cast<char>(len & 0xff));
+  z.push_back(static_cast<char>(len >> 8));
+  z.push_back(static_cast<char>(~len & 0xff));
+  z.push_back(static_cast<char>((~len >> 8) & 0xff));
+  z += data;
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : data) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  const std::uint32_t adler = (b << 16) | a;
+  for (int k = 3; k >= 0; --k) z.push_back(static_cast<char>((adler >> (8 * k)) & 0xff));
+  return z;
+}
+
+// Found by fuzz_lpv_mat with a random seed (session 9): a cell array whose
+// header declares 16,777,219 cells in a few bytes made matio allocate and
+// free as many (over 5 s under ASan). The structure check
+// (io/mat_v5_structure.h) refuses it before matio reads it, plain or
+// compressed; the same file declaring 0 cells passes the check.
+TEST(ReliabilityFuzzRegressions, LpvMatCellArrayDeclaringMillionsOfCellsIsRefusedBeforeMatio) {
+  const aerolpv::testing::TempDir dir("mat_cells");
+  const std::string huge = cell_matrix_element(16777219u);
+  const std::string compressed = zlib_stored(huge);
+  std::string packed;
+  put32(packed, 15);  // miCOMPRESSED
+  put32(packed, static_cast<std::uint32_t>(compressed.size()));
+  packed += compressed;
+  for (const auto& [name, bytes] : {std::pair<std::string, std::string>{"plain.mat", mat5_header() + huge},
+                                    std::pair<std::string, std::string>{"compressed.mat", mat5_header() + packed}}) {
+    const fs::path file = dir.path() / name;
+    std::ofstream(file, std::ios::binary) << bytes;
+    try {
+      (void)read_lpv_mat(file);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const DataError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("declares 16777219 cells in 0 bytes"), std::string::npos) << name << ": " << what;
+      EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+      EXPECT_NE(what.find("at byte 128"), std::string::npos) << what;
+    }
+  }
+  const fs::path empty = dir.path() / "empty.mat";
+  std::ofstream(empty, std::ios::binary) << mat5_header() + cell_matrix_element(0);
+  EXPECT_NO_THROW(check_mat_v5_structure(empty));
 }
 
 TEST(ReliabilityFuzzRegressions, LpvExportReadersRefuseAFifo) {

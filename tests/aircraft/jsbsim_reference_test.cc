@@ -115,9 +115,9 @@ std::vector<T> whole_graph(const ExpressionAero& m, const AeroCondition<T>& c, c
 // The model's evaluation (its schedules, constants written without dispatch,
 // the stack workspace and the density handed in) gives bit for bit the
 // values and AD derivatives of evaluating the whole graph plainly, for every
-// jet, in and outside its data.
-TEST(JsbsimReference, ScheduledEvaluationEqualsTheWholeGraphBitForBit) {
-  using Ad = AutoDiffN<3>;
+// jet, in and outside its data, with fixed-size and dynamic-size AD.
+template <class Ad>
+void expect_scheduled_equals_whole_graph() {
   for (const Jet& jet : jets()) {
     const Aircraft ac = load(jet, 0.5);
     const ExpressionAero& m = *expression_aero_of(ac);
@@ -135,7 +135,10 @@ TEST(JsbsimReference, ScheduledEvaluationEqualsTheWholeGraphBitForBit) {
       auto node = [&](AeroOutput o) { return v[static_cast<size_t>(m.output_node(o))]; };
       auto same = [&](const Ad& x, const Ad& y, const char* what) {
         EXPECT_EQ(x.value(), y.value()) << at << " " << what;
-        for (int k = 0; k < 3; ++k) EXPECT_EQ(x.derivatives()(k), y.derivatives()(k)) << at << " " << what << " d" << k;
+        ASSERT_EQ(x.derivatives().size(), y.derivatives().size()) << at << " " << what;
+        for (Eigen::Index k = 0; k < x.derivatives().size(); ++k) {
+          EXPECT_EQ(x.derivatives()(k), y.derivatives()(k)) << at << " " << what << " d" << k;
+        }
       };
       const AeroTerms<Ad> t = aero_terms(ac, AeroOptions{}, c);
       same(t.cl_static, node(AeroOutput::kClStatic), "cl_static");
@@ -150,6 +153,11 @@ TEST(JsbsimReference, ScheduledEvaluationEqualsTheWholeGraphBitForBit) {
       EXPECT_EQ(m.drag_estimate(ac.params, cd, 0.5, 1.0), vd[static_cast<size_t>(m.output_node(AeroOutput::kCd))]) << at;
     }
   }
+}
+
+TEST(JsbsimReference, ScheduledEvaluationEqualsTheWholeGraphBitForBit) {
+  expect_scheduled_equals_whole_graph<AutoDiffN<3>>();
+  expect_scheduled_equals_whole_graph<AutoDiffXd>();
 }
 
 TEST(JsbsimReference, MassAndBalanceMatchJsbsim) {

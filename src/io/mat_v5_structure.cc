@@ -204,8 +204,10 @@ class Walker {
       z.next_out = chunk;
       z.avail_out = sizeof(chunk);
       rc = ::inflate(&z, Z_NO_FLUSH);
-      if (rc != Z_OK && rc != Z_STREAM_END) break;
+      // What inflated before an error counts too: matio reads a corrupt
+      // stream as far as it inflates, without its checksum.
       out.insert(out.end(), chunk, chunk + (sizeof(chunk) - z.avail_out));
+      if (rc != Z_OK && rc != Z_STREAM_END) break;
       if (out.size() > max_inflated_) {
         inflateEnd(&z);
         fail(fmt::format("inflates to more than {} bytes", max_inflated_));
@@ -213,7 +215,8 @@ class Walker {
       if (z.avail_in == 0 && rc == Z_OK && z.avail_out != 0) break;  // truncated stream
     }
     inflateEnd(&z);
-    // A truncated or corrupt stream is matio's to report; what inflated is checked.
+    // A truncated or corrupt stream is checked as far as it inflated: a
+    // matrix that declares more bytes than that is refused.
     return out;
   }
 

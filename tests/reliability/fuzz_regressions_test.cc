@@ -203,15 +203,18 @@ TEST(ReliabilityFuzzRegressions, LpvExportJsonHugeShapeIsRefusedBeforeAllocating
 }
 
 // Found by fuzz_lpv_mat after a few seconds: matio trusts a variable's
-// header and callocs ~27 GB; the allocation fails, matio reports the
-// variable missing, and the reader throws DataError naming it.
+// header and callocs ~27 GB; the allocation failed, matio reported the
+// variable missing, and the reader threw DataError naming it. Since session
+// 10 the structure check refuses the header before matio reads it.
 TEST(ReliabilityFuzzRegressions, LpvMatWithAnImpossibleSizeIsADataError) {
   const fs::path file = fs::path(AEROLPV_TEST_FIXTURE_DIR) / "fuzz" / "lpv_mat_huge_calloc.mat";
   try {
     (void)read_lpv_mat(file);
     ADD_FAILURE() << "the crafted file was read";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("speed_m_s"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not a well-formed MAT 5 file"), std::string::npos) << what;
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
   }
 }
 
@@ -310,6 +313,24 @@ TEST(ReliabilityFuzzRegressions, LpvMatCellArrayDeclaringMillionsOfCellsIsRefuse
   const fs::path empty = dir.path() / "empty.mat";
   std::ofstream(empty, std::ios::binary) << mat5_header() + cell_matrix_element(0);
   EXPECT_NO_THROW(check_mat_v5_structure(empty));
+}
+
+// Found by fuzz_lpv_mat with a random seed after the check above (session
+// 10): a compressed variable whose stream is corrupt after its first 384
+// bytes declares an 84-million-cell array of 16.8 MB. matio reads a stream as
+// far as it inflates, without its checksum, and timed out under ASan; the
+// check now counts what inflated before the error and refuses the matrix.
+TEST(ReliabilityFuzzRegressions, LpvMatCorruptStreamDeclaringMillionsOfCellsIsRefused) {
+  const fs::path file = fs::path(AEROLPV_TEST_FIXTURE_DIR) / "fuzz" / "lpv_mat_corrupt_stream_many_cells.mat";
+  try {
+    check_mat_v5_structure(file);
+    ADD_FAILURE() << "the crafted file passed the check";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("at byte 1039"), std::string::npos) << what;
+    EXPECT_NE(what.find("16777592 bytes"), std::string::npos) << what;
+  }
+  EXPECT_THROW((void)read_lpv_mat(file), DataError);
 }
 
 TEST(ReliabilityFuzzRegressions, LpvExportReadersRefuseAFifo) {

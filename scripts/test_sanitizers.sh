@@ -149,15 +149,8 @@ if [ "$fuzz" = ON ] && [ "$FUZZ_SECONDS" != 0 ]; then
     local rc=0
     # A fixed seed: every machine runs a prefix of the same input sequence,
     # so the smoke gives the same verdict everywhere (random exploration is
-    # scripts/fuzz_long.sh's job). lpv_mat is also capped at the 400 runs
-    # checked here: a random seed found an input that takes matio over 5 s
-    # under ASan (a cell array declaring 16.7M cells; docs/reliability.md),
-    # which stays open until the reader rejects such headers.
-    local extra=()
-    case "$target" in
-      lpv_mat) extra=(-runs=400) ;;
-    esac
-    "$BUILD_DIR/tests/fuzz/fuzz_$target" -seed="${FUZZ_SEED:-1}" "${extra[@]}" -max_total_time="$FUZZ_SECONDS" \
+    # scripts/fuzz_long.sh's job).
+    "$BUILD_DIR/tests/fuzz/fuzz_$target" -seed="${FUZZ_SEED:-1}" -max_total_time="$FUZZ_SECONDS" \
       -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/fuzz-artifacts/$target-" \
       "$scratch" "tests/fuzz/corpus/$target" >"$log" 2>&1 || rc=$?
     echo "$rc" >"$BUILD_DIR/fuzz-artifacts/$target.rc"

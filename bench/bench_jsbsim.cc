@@ -104,14 +104,54 @@ void BM_JsbsimTrimCold(benchmark::State& state) {
 }
 BENCHMARK(BM_JsbsimTrimCold)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+/// The five validation jets of tools/jsbsim_reference, in its order.
+const char* const kJets[] = {"737", "B747", "A320", "MD11", "f16"};
+
+std::filesystem::path reference_dir(const std::string& jet) {
+  return std::filesystem::path(AEROLPV_BENCH_FIXTURE_DIR) / "jsbsim_reference" / jet;
+}
+
+/// The configuration of JSBSim's reference runs: the fuel, and for the F-16
+/// the flight-control properties its runs fixed (as in
+/// tests/aircraft/jsbsim_reference_jets.h).
+JsbsimConfiguration reference_configuration(const std::string& jet, double fuel_fraction) {
+  JsbsimConfiguration c;
+  c.fuel_fraction = fuel_fraction;
+  if (jet == "f16") c.properties = {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}};
+  return c;
+}
+
+std::vector<std::vector<std::string>> read_bench_csv(const std::filesystem::path& p, std::vector<std::string>& header) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::string line;
+  std::getline(in, line);
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    return cells;
+  };
+  header = split(line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line))
+    if (!line.empty()) rows.push_back(split(line));
+  return rows;
+}
+
+size_t column_of(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t k = 0; k < header.size(); ++k)
+    if (header[k] == name) return k;
+  throw std::runtime_error("no column " + name);
+}
+
 // The cold level trim of every validation jet at each of JSBSim's four
 // reference points (tools/jsbsim_reference/points.csv: speed, altitude and
 // fuel as in tests/fixtures/jsbsim_reference/NAME/trim.csv), the request of
 // the FGTrim comparison test (jsbsim_reference_test.cc): the problem FGTrim
 // solves in tools/jsbsim_reference's timings, point for point. Args: jet
 // (737, B747, A320, MD11, f16), point (row of trim.csv).
-const char* const kTrimJets[] = {"737", "B747", "A320", "MD11", "f16"};
-
 struct TrimPoint {
   std::string label;
   Aircraft aircraft;
@@ -121,29 +161,14 @@ struct TrimPoint {
 /// Row `row` of the jet's trim.csv: its point name, fuel fraction, speed and
 /// altitude.
 TrimPoint trim_point(int jet, int row) {
-  const std::string name = kTrimJets[jet];
-  std::ifstream in(std::filesystem::path(AEROLPV_BENCH_FIXTURE_DIR) / "jsbsim_reference" / name / "trim.csv");
-  std::string line;
-  std::getline(in, line);
-  auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::stringstream ss(l);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    return cells;
-  };
-  const std::vector<std::string> header = split(line);
-  for (int r = 0; r <= row; ++r) std::getline(in, line);
-  const std::vector<std::string> cells = split(line);
-  auto num = [&](const std::string& column) {
-    for (size_t k = 0; k < header.size(); ++k) {
-      if (header[k] == column) return std::stod(cells.at(k));
-    }
-    throw std::runtime_error("no column " + column);
-  };
-  JsbsimConfiguration c;
-  c.fuel_fraction = num("set_fuel_fraction");
-  if (name == "f16") c.properties = {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}};
-  TrimPoint p{name + " " + cells.at(0), load_jsbsim_aircraft(jsbsim_file(name), c), TrimRequest{}};
+  const std::string name = kJets[jet];
+  std::vector<std::string> header;
+  const auto rows = read_bench_csv(reference_dir(name) / "trim.csv", header);
+  const std::vector<std::string>& cells = rows.at(static_cast<size_t>(row));
+  auto num = [&](const std::string& column) { return std::stod(cells.at(column_of(header, column))); };
+  TrimPoint p{name + " " + cells.at(column_of(header, "point")),
+              load_jsbsim_aircraft(jsbsim_file(name), reference_configuration(name, num("set_fuel_fraction"))),
+              TrimRequest{}};
   p.request.mode = TrimMode::kConventional;
   p.request.fixed = FixedEffector::kStabilizer;
   p.request.speed_m_s = num("vt_mps");
@@ -182,55 +207,27 @@ struct StepCase {
   double window_s = 0.0;
 };
 
-std::vector<std::vector<std::string>> read_bench_csv(const std::filesystem::path& p, std::vector<std::string>& header) {
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::string line;
-  std::getline(in, line);
-  auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::stringstream ss(l);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    return cells;
-  };
-  header = split(line);
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line))
-    if (!line.empty()) rows.push_back(split(line));
-  return rows;
-}
-
-const char* const kStepJets[] = {"737", "B747", "A320", "MD11", "f16"};
-
 const StepCase& step_case(int which) {
   static std::vector<std::unique_ptr<StepCase>> cases(5);
   auto& c = cases.at(static_cast<size_t>(which));
   if (c) return *c;
-  const std::string jet = kStepJets[which];
-  const auto dir = std::filesystem::path(AEROLPV_BENCH_FIXTURE_DIR) / "jsbsim_reference" / jet;
+  const std::string jet = kJets[which];
+  const auto dir = reference_dir(jet);
   std::vector<std::string> th, sh;
   const auto trim = read_bench_csv(dir / "trim.csv", th);
   const auto step = read_bench_csv(dir / "step_cruise_heavy_dt12000.csv", sh);
-  auto col = [](const std::vector<std::string>& h, const std::string& name) {
-    for (size_t k = 0; k < h.size(); ++k)
-      if (h[k] == name) return k;
-    throw std::runtime_error("no column " + name);
-  };
   size_t r = 0;
-  while (trim.at(r).at(col(th, "point")) != "cruise_heavy") ++r;
-  auto tv = [&](const std::string& name) { return std::stod(trim[r].at(col(th, name))); };
+  while (trim.at(r).at(column_of(th, "point")) != "cruise_heavy") ++r;
+  auto tv = [&](const std::string& name) { return std::stod(trim[r].at(column_of(th, name))); };
   c = std::make_unique<StepCase>();
-  JsbsimConfiguration conf;
-  conf.fuel_fraction = tv("set_fuel_fraction");
-  if (jet == "f16") conf.properties = {{"fcs/lef-pos-rad", 0.0}, {"fcs/flaperon-mix-rad", 0.0}};
-  c->aircraft = std::make_shared<const Aircraft>(load_jsbsim_aircraft(jsbsim_file(jet), conf));
+  c->aircraft = std::make_shared<const Aircraft>(
+      load_jsbsim_aircraft(jsbsim_file(jet), reference_configuration(jet, tv("set_fuel_fraction"))));
   c->x0 << tv("alpha_rad"), tv("q_rad_s"), tv("vt_fps") * units::kFtToM, tv("theta_rad"), tv("h_sl_ft") * units::kFtToM;
   c->u0 << tv("elevator_pos_rad"), 0.0, tv("thrust_N_0");
   std::vector<double> t, inc;
   for (const auto& row : step) {
-    t.push_back(std::stod(row.at(col(sh, "t_s"))));
-    inc.push_back(std::stod(row.at(col(sh, "thrust_lbf_0"))) * units::kLbfToN - c->u0(InputIndex::kThrust));
+    t.push_back(std::stod(row.at(column_of(sh, "t_s"))));
+    inc.push_back(std::stod(row.at(column_of(sh, "thrust_lbf_0"))) * units::kLbfToN - c->u0(InputIndex::kThrust));
   }
   c->window_s = t.back();
   const double step_rad = (jet == "f16" ? -0.05 : -1.0) * units::kDegToRad;
@@ -259,7 +256,7 @@ void BM_JsbsimStepRun(benchmark::State& state) {
     benchmark::DoNotOptimize(res);
   }
   static const char* const kFeeds[] = {" thrust history", " thrust held", " thrust history, no restarts"};
-  state.SetLabel(std::string(kStepJets[state.range(0)]) + kFeeds[state.range(1)] +
+  state.SetLabel(std::string(kJets[state.range(0)]) + kFeeds[state.range(1)] +
                  " " + std::to_string(c.window_s).substr(0, 4) + " s");
   state.counters["rhs"] = static_cast<double>(rhs);
 }

@@ -196,10 +196,11 @@ void validate_flight_point(const Aircraft& ac, double alpha_rad, double speed_m_
 void check_trim_limits(const Aircraft& ac, TrimResult& r) {
   const AircraftLimits& l = ac.limits;
   r.violations.clear();
+  // `tol`: how far past a bound still counts as on it (reported against the bound).
   auto check = [&](const char* name_min, const char* name_max, double v, double lo, double hi,
-                   const char* unit) {
-    if (v < lo) r.violations.push_back({name_min, v, lo, lo - v, unit});
-    if (v > hi) r.violations.push_back({name_max, v, hi, v - hi, unit});
+                   const char* unit, double tol = 0.0) {
+    if (v < lo - tol) r.violations.push_back({name_min, v, lo, lo - v, unit});
+    if (v > hi + tol) r.violations.push_back({name_max, v, hi, v - hi, unit});
   };
   check("elevator_min", "elevator_max", r.controls.elevator_rad * kRadToDeg,
         l.elevator_min_rad * kRadToDeg, l.elevator_max_rad * kRadToDeg, "deg");
@@ -215,9 +216,7 @@ void check_trim_limits(const Aircraft& ac, TrimResult& r) {
   // The structural envelope of every trim mode: an at-alpha trim's n is what
   // the lift gives; a pull-up's given n is checked on input, and its n
   // recomputed from q may differ from it in the last bits (hence 1e-12 g).
-  const double n = r.load_factor, tol = 1e-12;
-  if (n < kMinLoadFactor - tol) r.violations.push_back({"load_factor_min", n, kMinLoadFactor, kMinLoadFactor - n, "g"});
-  if (n > kMaxLoadFactor + tol) r.violations.push_back({"load_factor_max", n, kMaxLoadFactor, n - kMaxLoadFactor, "g"});
+  check("load_factor_min", "load_factor_max", r.load_factor, kMinLoadFactor, kMaxLoadFactor, "g", 1e-12);
   r.acceptable = r.converged && r.violations.empty();
 }
 

@@ -94,7 +94,6 @@ struct Schedule {
   std::vector<int> constants;          ///< constant nodes of the schedule
   std::vector<double> constant_values; ///< their values
   std::vector<int> nodes;              ///< the other nodes, increasing
-  size_t size() const { return constants.size() + nodes.size(); }
 };
 
 /// The immutable expression graph. Build one with GraphBuilder.

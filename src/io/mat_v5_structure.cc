@@ -35,8 +35,7 @@ std::uint32_t swap32(std::uint32_t v) {
   return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
 }
 
-/// The bytes of one variable (or the file) and where they sit in the file,
-/// for messages.
+/// A span of bytes: the file, or one inflated variable.
 struct Bytes {
   const unsigned char* data;
   std::size_t size;
@@ -48,29 +47,7 @@ class Walker {
       : path_(path), swapped_(swapped), max_inflated_(max_inflated) {}
 
   /// The top level: variables one after another from byte 128.
-  void file(Bytes b) {
-    std::size_t at = 128;
-    while (at < b.size) {
-      if (b.size - at < 8) return;  // trailing bytes: matio stops there too
-      Tag t = tag(b, at);
-      offset_ = at;
-      if (t.small) {
-        at += 8;
-        continue;
-      }
-      const std::size_t content = at + 8;
-      if (t.nbytes > b.size - content) fail(fmt::format("declares {} bytes, {} remain in the file", t.nbytes, b.size - content));
-      const Bytes body{b.data + content, t.nbytes};
-      if (t.type == kMiCompressed) {
-        const std::vector<unsigned char> inflated = inflate(body);
-        elements(Bytes{inflated.data(), inflated.size()}, 0);
-        at = content + t.nbytes;  // compressed elements are not padded
-      } else {
-        if (t.type == kMiMatrix) matrix(body, 0);
-        at = content + padded(t.nbytes);
-      }
-    }
-  }
+  void file(Bytes b) { elements(b, 128, true); }
 
  private:
   struct Tag {
@@ -98,18 +75,30 @@ class Walker {
 
   static std::size_t padded(std::size_t n) { return n + (8 - n % 8) % 8; }
 
-  /// A sequence of elements (an inflated variable).
-  void elements(Bytes b, int depth) {
-    std::size_t at = 0;
+  /// A sequence of data elements from byte `at`: the file's variables
+  /// (`top`: an miCOMPRESSED element holds one, inflated) or an inflated
+  /// variable. Trailing bytes shorter than a tag are ignored, as matio does.
+  void elements(Bytes b, std::size_t at, bool top) {
     while (at + 8 <= b.size) {
       const Tag t = tag(b, at);
+      if (top) offset_ = at;
       if (t.small) {
         at += 8;
         continue;
       }
-      if (t.nbytes > b.size - at - 8) fail(fmt::format("has an element of {} bytes in {}", t.nbytes, b.size - at - 8));
-      if (t.type == kMiMatrix) matrix(Bytes{b.data + at + 8, t.nbytes}, depth);
-      at += 8 + padded(t.nbytes);
+      const std::size_t content = at + 8;
+      if (t.nbytes > b.size - content) {
+        fail(fmt::format("declares an element of {} bytes where {} remain", t.nbytes, b.size - content));
+      }
+      const Bytes body{b.data + content, t.nbytes};
+      if (top && t.type == kMiCompressed) {
+        const std::vector<unsigned char> inflated = inflate(body);
+        elements(Bytes{inflated.data(), inflated.size()}, 0, false);
+        at = content + t.nbytes;  // compressed elements are not padded
+      } else {
+        if (t.type == kMiMatrix) matrix(body, 0);
+        at = content + padded(t.nbytes);
+      }
     }
   }
 

@@ -133,8 +133,13 @@ LpvNormResult lpv_norm(const GriddedLpvSystem& original, const LpvNormOptions& o
     if (!system.active(k)) continue;
     const lti::StateSpace& s = system.node(k);
     const sdp::AffineMatrix Pk = P.at(evals[k].value);
-    problem.add_lmi(fmt::format("P > 0 at node {} ({})", k, system.describe_node(k)), -Pk,
-                    options.strictness);
+    // A constant P needs P > 0 once, not at every node (the copies are the
+    // same LMI, a block each for the solver).
+    if (!options.basis.empty()) {
+      problem.add_lmi(fmt::format("P > 0 at node {} ({})", k, system.describe_node(k)), -Pk, options.strictness);
+    } else if (problem.lmis().empty()) {
+      problem.add_lmi("P > 0 (constant P)", -Pk, options.strictness);
+    }
     for (const auto& v : vertices) {
       const sdp::AffineMatrix Q = (Pk * s.A).plus_transpose() + P.rate(evals[k].gradient, v);
       sdp::BlockMatrix L({n, m, p}, {n, m, p});

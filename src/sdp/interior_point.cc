@@ -18,6 +18,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kReducedAccuracy = 10.0;  // a stalled run within this factor of every tolerance
 
 // <A, V> for a symmetric V, from A's upper-triangle nonzeros.
 double term_dot(const IpmTerm& t, const MatrixXd& V) {
@@ -139,6 +140,90 @@ double max_step_lp(const VectorXd& x, const VectorXd& dx) {
   return a;
 }
 
+
+// The lower triangle of M_ij = sum_l <A_jl, W_l A_il W_l>: T = W A_i W once
+// per term (W A_i from A_i's nonzeros, then a dense product), then every
+// later term's nonzeros.
+void schur_complement(const IpmProblem& P, const std::vector<std::vector<FlatTerm>>& flat,
+                      const std::vector<const MatrixXd*>& Ws, MatrixXd* M) {
+  M->setZero(P.m, P.m);
+  MatrixXd AW, T;
+  for (size_t l = 0; l < P.blocks.size(); ++l) {
+    const auto& blk = P.blocks[l];
+    const MatrixXd& W = *Ws[l];
+    AW.resize(blk.size, blk.size);
+    T.resize(blk.size, blk.size);
+    const std::vector<FlatTerm>& ft = flat[l];
+    for (size_t ti = 0; ti < blk.terms.size(); ++ti) {
+      const IpmTerm& a = blk.terms[ti];
+      // W A by columns (contiguous): column c gets A(r, c) W(:, r).
+      AW.setZero();
+      for (size_t e = 0; e < a.value.size(); ++e) {
+        const int r = a.row[e], c = a.col[e];
+        AW.col(c) += a.value[e] * W.col(r);
+        if (r != c) AW.col(r) += a.value[e] * W.col(c);
+      }
+      T.noalias() = AW.lazyProduct(W);  // coefficient-based: no packing for these small sizes
+      const int gi = a.var;
+      for (size_t tj = ti; tj < ft.size(); ++tj) {
+        const int gj = ft[tj].var;
+        (*M)(std::max(gi, gj), std::min(gi, gj)) += flat_dot(ft[tj], T.data());
+      }
+    }
+  }
+}
+
+
+// The scaled coefficients of one block, At_i = G' A_i G (W = G G'), as the
+// columns vec(At_i) of a matrix (one per term, in the block's term order).
+void scaled_terms(const IpmBlock& blk, const MatrixXd& G, MatrixXd* cols) {
+  const int n = blk.size, t = static_cast<int>(blk.terms.size());
+  cols->resize(n * n, t);
+  MatrixXd AG(n, n), At(n, n);
+  for (int ti = 0; ti < t; ++ti) {
+    const IpmTerm& a = blk.terms[ti];
+    // A G from A's nonzeros (rows of G), then G' (A G).
+    AG.setZero();
+    for (size_t e = 0; e < a.value.size(); ++e) {
+      const int r = a.row[e], c = a.col[e];
+      AG.row(r) += a.value[e] * G.row(c);
+      if (r != c) AG.row(c) += a.value[e] * G.row(r);
+    }
+    At.noalias() = G.transpose().lazyProduct(AG);  // coefficient-based: no thread-dependent blocking
+    cols->col(ti) = Eigen::Map<const VectorXd>(At.data(), n * n);
+  }
+}
+
+// The lower triangle of the same M as schur_complement, as the Gram matrix
+// of the scaled coefficients: M_ij = sum_l <At_il, At_jl>. Slower (dense
+// products of every pair of a block's terms), but its rounding is relative
+// to the scaled terms, not to ||W||^2 ||A_i|| ||A_j||: near the optimum,
+// where W is ill-conditioned, M stays accurate enough to be factored.
+void schur_complement_scaled(const IpmProblem& P, const std::vector<MatrixXd>& cols, MatrixXd* M) {
+  M->setZero(P.m, P.m);
+  for (size_t l = 0; l < P.blocks.size(); ++l) {
+    const auto& terms = P.blocks[l].terms;
+    // The lower triangle by a rank update (Eigen's SYRK: one thread, a
+    // fixed blocking; its GEMM picks the blocking, the order of the sums,
+    // by the number of threads).
+    MatrixXd Mb = MatrixXd::Zero(cols[l].cols(), cols[l].cols());
+    Mb.selfadjointView<Eigen::Lower>().rankUpdate(cols[l].transpose());
+    for (size_t ti = 0; ti < terms.size(); ++ti)
+      for (size_t tj = ti; tj < terms.size(); ++tj) {
+        const int gi = terms[ti].var, gj = terms[tj].var;
+        (*M)(std::max(gi, gj), std::min(gi, gj)) += Mb(tj, ti);
+      }
+  }
+}
+
+// out_i += sum_l <At_il, S_l> (the scaled form of A(G S G')).
+void add_scaled_At(const IpmProblem& P, const std::vector<MatrixXd>& cols, const std::vector<MatrixXd>& S,
+                   VectorXd* out) {
+  for (size_t l = 0; l < P.blocks.size(); ++l) {
+    const VectorXd v = cols[l].transpose() * Eigen::Map<const VectorXd>(S[l].data(), S[l].size());
+    for (size_t ti = 0; ti < P.blocks[l].terms.size(); ++ti) (*out)(P.blocks[l].terms[ti].var) += v(ti);
+  }
+}
 }  // namespace
 
 IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
@@ -195,11 +280,15 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
   VectorXd u = VectorXd::Constant(m, mu0 / bound), w = VectorXd::Constant(m, mu0 / bound);
 
   std::vector<Scaling> sc(nb);
-  std::vector<MatrixXd> Aty(nb), Rd(nb), WRdW(nb), Rc(nb), dX(nb), dZ(nb), dXa(nb), dZa(nb), dXs(nb), dZs(nb), WdZ(nb);
-  MatrixXd M(m, m), AW, T;
+  std::vector<MatrixXd> Aty(nb), Rd(nb), WRdW(nb), Rc(nb), Rcs(nb), dZ(nb), dXa(nb), dZa(nb), dXs(nb), dZs(nb);
+  std::vector<MatrixXd> cols(nb), RdS(nb);  // the scaled mode's coefficients and G' Rd G
+  bool scaled = false;
+  double rp_before = kInf, ap_before = 0.0;  // the last step's primal residual and length
+  MatrixXd M(m, m);
   int small_steps = 0;
   double best_merit = kInf;
-  int best_iter = 0;
+  double progress_merit = kInf;
+  int progress_iter = 0;
   IpmResult best;
   res.outcome = IpmOutcome::kIterationLimit;
   res.message = fmt::format("iteration limit ({}) reached", options.max_iterations);
@@ -228,7 +317,7 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
     const double denom = 1.0 + std::abs(pobj) + std::abs(dobj);
     res.primal_objective = pobj;
     res.dual_objective = dobj;
-    res.relative_gap = std::max(std::abs(pobj - dobj), comp) / denom;
+    res.relative_gap = comp / denom;
     res.primal_infeasibility = rp.norm() / (1.0 + normb + AX.norm());
     res.dual_infeasibility = std::sqrt(rd2) / (1.0 + normC + std::sqrt(aty2));
     res.iterations = iter;
@@ -242,27 +331,42 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       res.message = fmt::format("non-finite iterate at iteration {}", iter);
       break;
     }
+    // The switch to the scaled mode: a primal step of length ap should
+    // scale the primal residual by (1 - ap).
+    if (!scaled && ap_before >= 0.5 && rp.norm() > (1.0 - 0.5 * ap_before) * rp_before &&
+        res.primal_infeasibility > 0.1 * options.feasibility_tolerance) {
+      scaled = true;
+      if (options.verbose) std::printf("        the scaled Schur complement from here on (the primal residual did not fall)\n");
+    }
+    rp_before = rp.norm();
     // Progress: the worst of the three measures against its tolerance. Near
     // the optimum (within 1e4 of the tolerances) rounding can stop progress
     // short of them (the Schur complement is ill-conditioned): after 8
-    // iterations without a better iterate the best one is returned. Far
-    // from it the measures need not fall monotonically.
+    // iterations that did not take the merit below 0.7 times its value at
+    // the last such progress, the best iterate is returned. Far from it the
+    // measures need not fall monotonically.
     const double merit = std::max({res.relative_gap / options.gap_tolerance,
                                    res.primal_infeasibility / options.feasibility_tolerance,
                                    res.dual_infeasibility / options.feasibility_tolerance});
     if (merit < best_merit) {
       best_merit = merit;
-      best_iter = iter;
       best = res;
       best.X = X;
       best.u = u;
       best.w = w;
-    } else if (best_merit <= 1e4 && iter - best_iter >= 8) {
+    }
+    if (merit < 0.7 * progress_merit) {
+      progress_merit = merit;
+      progress_iter = iter;
+    } else if (best_merit <= 1e4 && iter - progress_iter >= 8) {
       res = best;
-      res.outcome = IpmOutcome::kStalled;
+      res.X = best.X;
+      res.outcome = best_merit <= kReducedAccuracy ? IpmOutcome::kOptimalReducedAccuracy : IpmOutcome::kStalled;
       res.message = fmt::format("no progress for 8 iterations after iteration {} (relative gap {:.2e}, "
-                                "primal/dual residuals {:.2e}/{:.2e})", best_iter, res.relative_gap,
-                                res.primal_infeasibility, res.dual_infeasibility);
+                                "primal/dual residuals {:.2e}/{:.2e}{})", progress_iter, res.relative_gap,
+                                res.primal_infeasibility, res.dual_infeasibility,
+                                best_merit <= kReducedAccuracy ? fmt::format(": within {:g} times the tolerances",
+                                                                             kReducedAccuracy) : std::string());
       return res;
     }
     if (merit <= 1.0) {
@@ -291,39 +395,32 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       break;
     }
     const VectorXd du = u.cwiseQuotient(zu), dw = w.cwiseQuotient(zw);
-    // M_ij += <A_j, W A_i W>: T = W A_i W once per term (A_i W from A_i's
-    // nonzeros, then a dense product), then every later term's nonzeros.
-    M.setZero();
-    for (int l = 0; l < nb; ++l) {
-      const auto& blk = P.blocks[l];
-      const MatrixXd& W = sc[l].W;
-      AW.resize(blk.size, blk.size);
-      T.resize(blk.size, blk.size);
-      const std::vector<FlatTerm>& ft = flat[l];
-      for (size_t ti = 0; ti < blk.terms.size(); ++ti) {
-        const IpmTerm& a = blk.terms[ti];
-        // W A by columns (contiguous): column c gets A(r, c) W(:, r).
-        AW.setZero();
-        for (size_t e = 0; e < a.value.size(); ++e) {
-          const int r = a.row[e], c = a.col[e];
-          AW.col(c) += a.value[e] * W.col(r);
-          if (r != c) AW.col(r) += a.value[e] * W.col(c);
-        }
-        T.noalias() = AW.lazyProduct(W);  // coefficient-based: no packing for these small sizes
-        const int gi = a.var;
-        for (size_t tj = ti; tj < ft.size(); ++tj) {
-          const int gj = ft[tj].var;
-          M(std::max(gi, gj), std::min(gi, gj)) += flat_dot(ft[tj], T.data());
-        }
+    // M_ij = sum_l <A_jl, W_l A_il W_l> plus the box terms, and the part of
+    // the right-hand side that the complementarity target does not change.
+    // Fast: from each coefficient's nonzeros. Scaled: from the scaled
+    // coefficients (schur_complement_scaled), with every term of the
+    // direction formed in the scaled space; taken, for the rest of the run,
+    // once a step misses the primal residual it should have removed (above).
+    if (scaled) {
+      for (int l = 0; l < nb; ++l) {
+        scaled_terms(P.blocks[l], sc[l].G, &cols[l]);
+        RdS[l].noalias() = sc[l].G.transpose().lazyProduct(Rd[l]).lazyProduct(sc[l].G);
+        symmetrize(&RdS[l]);
       }
-      WRdW[l].noalias() = W * Rd[l] * W;
+      schur_complement_scaled(P, cols, &M);
+    } else {
+      std::vector<const MatrixXd*> Ws(nb);
+      for (int l = 0; l < nb; ++l) {
+        Ws[l] = &sc[l].W;
+        WRdW[l].noalias() = sc[l].W * Rd[l] * sc[l].W;
+      }
+      schur_complement(P, flat, Ws, &M);
     }
     M.diagonal() += du + dw;
+    Eigen::LLT<MatrixXd> llt(M.selfadjointView<Eigen::Lower>());
     // Cholesky; near the optimum M can lose definiteness to rounding: then
     // a diagonal shift of 1e-14, 1e-12, 1e-10 times its largest diagonal.
-    Eigen::LLT<MatrixXd> llt;
     const double dmax = std::max(M.diagonal().maxCoeff(), 1e-300);
-    llt.compute(M.selfadjointView<Eigen::Lower>());
     for (double shift = 1e-14; llt.info() != Eigen::Success && shift <= 1e-10; shift *= 100.0) {
       MatrixXd Ms = M;
       Ms.diagonal().array() += shift * dmax;
@@ -334,24 +431,57 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       res.message = fmt::format("the Schur complement could not be factored at iteration {}", iter);
       break;
     }
-    const VectorXd base = rp + apply_A(WRdW) + du.cwiseProduct(rdu) - dw.cwiseProduct(rdw);
+    VectorXd base = rp + du.cwiseProduct(rdu) - dw.cwiseProduct(rdw);
+    if (scaled) {
+      add_scaled_At(P, cols, RdS, &base);
+    } else {
+      base += apply_A(WRdW);
+    }
 
     // One Newton direction for the complementarity right-hand side Rc
-    // (X + W dZ W = Rc per block; u + du dzu = Rcu, w + dw dzw = Rcw).
+    // (dX + W dZ W = Rc per block; u + du dzu = Rcu, w + dw dzw = Rcw),
+    // given also scaled, Rcs = G^-1 Rc G^-T. The primal step is formed in
+    // the scaled space, dXs = Rcs - G' dZ G: the unscaled Rc - W dZ W is a
+    // difference of terms of the size of ||W||^2 ||dZ||, whose rounding
+    // (W is ill-conditioned near the optimum) would stall the primal
+    // residual near 1e-8.
     VectorXd dy, dzu, dzw, ddu, ddw;
     const auto direction = [&](const VectorXd& Rcu, const VectorXd& Rcw) {
-      const VectorXd rhs = base - apply_A(Rc) - Rcu + Rcw;
+      VectorXd rhs = base - Rcu + Rcw;
+      if (scaled) {
+        VectorXd at = VectorXd::Zero(m);
+        add_scaled_At(P, cols, Rcs, &at);
+        rhs -= at;
+      } else {
+        rhs -= apply_A(Rc);
+      }
       dy = llt.solve(rhs);
-      // One step of iterative refinement: M is ill-conditioned near the optimum.
-      const VectorXd r = rhs - M.selfadjointView<Eigen::Lower>() * dy;
-      dy += llt.solve(r);
+      // Iterative refinement: M is ill-conditioned near the optimum (and
+      // its factor may be of a shifted M).
+      double rn_prev = kInf;
+      for (int k = 0; k < 10; ++k) {
+        const VectorXd r = rhs - M.selfadjointView<Eigen::Lower>() * dy;
+        const double rn = r.norm();
+        if (!(rn < 0.5 * rn_prev)) break;
+        rn_prev = rn;
+        dy += llt.solve(r);
+      }
       for (int l = 0; l < nb; ++l) {
-        dZ[l] = Rd[l];
-        minus_At(dy, l, &dZ[l]);
-        WdZ[l].noalias() = sc[l].W * dZ[l];
-        dX[l] = Rc[l];
-        dX[l].noalias() -= WdZ[l] * sc[l].W;
-        symmetrize(&dX[l]);
+        if (scaled) {
+          // G' dZ G = G' Rd G - sum_i dy_i At_i.
+          const auto& terms = P.blocks[l].terms;
+          VectorXd dyl(terms.size());
+          for (size_t ti = 0; ti < terms.size(); ++ti) dyl(ti) = dy(terms[ti].var);
+          const int n = P.blocks[l].size;
+          dZs[l] = RdS[l];
+          Eigen::Map<VectorXd>(dZs[l].data(), n * n).noalias() -= cols[l] * dyl;
+        } else {
+          dZ[l] = Rd[l];
+          minus_At(dy, l, &dZ[l]);
+          dZs[l].noalias() = sc[l].G.transpose().lazyProduct(dZ[l]).lazyProduct(sc[l].G);
+        }
+        symmetrize(&dZs[l]);
+        dXs[l] = Rcs[l] - dZs[l];
       }
       dzu = rdu - dy;
       dzw = rdw + dy;
@@ -362,15 +492,16 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       *ap = std::min(max_step_lp(u, ddu), max_step_lp(w, ddw));
       *ad = std::min(max_step_lp(zu, dzu), max_step_lp(zw, dzw));
       for (int l = 0; l < nb; ++l) {
-        dXs[l] = sc[l].Ginv * dX[l] * sc[l].Ginv.transpose();
-        dZs[l] = sc[l].G.transpose() * dZ[l] * sc[l].G;
         *ap = std::min(*ap, max_step(sc[l].lambda, dXs[l]));
         *ad = std::min(*ad, max_step(sc[l].lambda, dZs[l]));
       }
     };
 
     // Predictor (affine scaling): Rc = -X.
-    for (int l = 0; l < nb; ++l) Rc[l] = -X[l];
+    for (int l = 0; l < nb; ++l) {
+      Rc[l] = -X[l];
+      Rcs[l] = -sc[l].lambda.asDiagonal().toDenseMatrix();
+    }
     direction(-u, -w);
     double ap = 0.0, ad = 0.0;
     steps(&ap, &ad);
@@ -378,13 +509,19 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
     ad = std::min(1.0, ad);
     double comp_aff = (u + ap * ddu).dot(zu + ad * dzu) + (w + ap * ddw).dot(zw + ad * dzw);
     for (int l = 0; l < nb; ++l) {
-      comp_aff += inner(X[l] + ap * dX[l], Z[l] + ad * dZ[l]);
+      // <X + ap dX, Z + ad dZ>, in the scaled space (G^-1 X G^-T = G' Z G = diag(lambda)).
+      MatrixXd xs = ap * dXs[l], zs = ad * dZs[l];
+      xs.diagonal() += sc[l].lambda;
+      zs.diagonal() += sc[l].lambda;
+      comp_aff += inner(xs, zs);
       dXa[l] = dXs[l];  // scaled, for the corrector
       dZa[l] = dZs[l];
     }
     const VectorXd ddua = ddu, ddwa = ddw, dzua = dzu, dzwa = dzw;
     const double sigma = std::clamp(std::pow(std::max(comp_aff, 0.0) / std::max(comp, 1e-300), 3.0), 0.0, 1.0);
-    const double smu = sigma * mu;
+    // The target is not taken below half the gap tolerance: a smaller mu
+    // only worsens the conditioning of W while the residuals still fall.
+    const double smu = std::max(sigma * mu, 0.5 * options.gap_tolerance * denom / dim);
 
     // Corrector (Mehrotra): in the scaled space
     // lambda o (dx + dz) = sigma mu I - lambda o lambda - dxa o dza.
@@ -397,8 +534,10 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       for (int i = 0; i < k; ++i) R(i, i) += smu - s.lambda(i) * s.lambda(i);
       for (int j = 0; j < k; ++j)
         for (int i = 0; i < k; ++i) R(i, j) *= 2.0 / (s.lambda(i) + s.lambda(j));
+      symmetrize(&R);
       Rc[l] = s.G * R * s.G.transpose();
       symmetrize(&Rc[l]);
+      Rcs[l] = std::move(R);
     }
     const VectorXd Rcu = (VectorXd::Constant(m, smu) - u.cwiseProduct(zu) - ddua.cwiseProduct(dzua)).cwiseQuotient(zu);
     const VectorXd Rcw = (VectorXd::Constant(m, smu) - w.cwiseProduct(zw) - ddwa.cwiseProduct(dzwa)).cwiseQuotient(zw);
@@ -433,6 +572,7 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
     }
     ap /= 0.8;
     ad /= 0.8;
+    ap_before = ap;
     u += ap * ddu;
     w += ap * ddw;
     y += ad * dy;

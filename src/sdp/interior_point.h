@@ -16,8 +16,21 @@
 // 1998 and Vandenberghe 2010); the Schur complement
 // M_ij = sum_l <A_jl, W_l A_il W_l> + box terms is assembled block by block
 // from each coefficient's nonzeros and factored by a dense Cholesky (Eigen
-// LLT, with a tiny diagonal shift when rounding makes it fail). One thread, a fixed order of every sum: the
-// result is the same bit for bit on every run.
+// LLT, with a tiny diagonal shift when rounding makes it fail). The primal
+// step is formed in the scaled space. Near the optimum W is ill-conditioned;
+// once a step fails to reduce the primal residual as it should, the rest of
+// the run assembles M as the Gram matrix of the scaled coefficients
+// G' A_il G and forms every term of the direction in the scaled space.
+//
+// Termination: the relative gap is the complementarity <X, Z> + box terms
+// over 1 + |pobj| + |dobj| (as SDPT3, SeDuMi and cvxopt measure it); the
+// caller (sdp_solver.cc) also compares c'x at the verified point with the
+// method's bound. A run that stalls near the optimum is returned as
+// kOptimalReducedAccuracy when its best iterate is within 10 times every
+// tolerance, otherwise as kStalled.
+//
+// One thread, a fixed order of every sum (no product whose blocking depends
+// on the thread count): the result is the same bit for bit on every run.
 #pragma once
 
 #include <string>
@@ -56,6 +69,9 @@ struct IpmOptions {
 
 enum class IpmOutcome {
   kOptimal,          ///< gap and residuals below the tolerances
+  /// No progress near the optimum (rounding; W ill-conditioned), with the
+  /// best iterate's gap and residuals within 10 times the tolerances.
+  kOptimalReducedAccuracy,
   kDualInfeasible,   ///< (D) infeasible: a certificate X, u, w (checked by the caller)
   kIterationLimit,
   kStalled,          ///< no progress (steps too short, or rounding): the best iterate is returned

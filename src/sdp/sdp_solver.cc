@@ -295,7 +295,8 @@ BackendRun run_interior_point(const LmiProblem& problem, const Eigen::VectorXd& 
   run.lower_bound = -r.primal_objective;
   run.words = fmt::format("interior point: {}", r.message);
   switch (r.outcome) {
-    case internal::IpmOutcome::kOptimal: {
+    case internal::IpmOutcome::kOptimal:
+    case internal::IpmOutcome::kOptimalReducedAccuracy: {
       run.outcome = RunOutcome::kConverged;
       // The box is part of the problem (as DSDP's y bounds): an optimum on
       // it is the optimum, but say so.

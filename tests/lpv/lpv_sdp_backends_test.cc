@@ -20,6 +20,7 @@
 
 #include "aerolpv/lpv/lpv_norm.h"
 #include "aerolpv/lpv/lpv_synthesis.h"
+#include "aerolpv/lpv/lpv_system_file.h"
 #include "aerolpv/lpv/synthesis_problem.h"
 #include "lpv/lpv_reference_systems.h"
 #include "sdp/second_solver_reports.h"
@@ -97,6 +98,38 @@ TEST(LpvSdpBackends, GridAnalysisAgreesWithDsdpAndCvxopt) {
     expect_same(ipm.sdp.primal_objective, dsdp.sdp.primal_objective, what + ": SDP optimum, IPM vs DSDP");
     expect_same(ipm.upper_bound, dsdp.upper_bound, what + ": certified bound, IPM vs DSDP");
     expect_cvxopt_agrees(dir.path / fmt::format("norm{}.dat-s", i - 1), ipm.sdp.primal_objective, what);
+  }
+}
+
+// Three rate-bounded analyses of the SDP benchmark set (bench/sdp: the
+// random systems 02, 04 and 18, seeds 1002, 1004 and 1018, basis [1 rho],
+// rate bound 1; the files are that program's own system files) on which
+// the interior-point method used to stall near the optimum: relative gap
+// about 1e-7, primal residual 1-2e-8 above its 1e-8 tolerance, so
+// `feasible`, not `optimal`. They are proved optimal now and agree with
+// cvxopt (its status and residuals judged, then the optimum to 1e-6) and
+// with DSDP's verified point.
+TEST(LpvSdpBackends, RateBoundedProblemsThatStalledAreOptimalAndAgreeWithCvxopt) {
+  ScratchDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  for (const char* name : {"sdp_bench_random_02.json", "sdp_bench_random_04.json", "sdp_bench_random_18.json"}) {
+    const GriddedLpvSystem sys =
+        read_lpv_system_file(fs::path(AEROLPV_TEST_FIXTURE_DIR) / "lpv" / name).with_rate_bounds("rho", -1.0, 1.0);
+    LpvNormOptions o;
+    o.basis = polynomial_basis(sys, "rho", 1);
+    const fs::path sdpa = dir.path / (std::string(name) + ".dat-s");
+    o.sdp = backend(sdp::SdpBackend::kInteriorPoint, sdpa);
+    const LpvNormResult ipm = lpv_norm(sys, o);
+    ASSERT_EQ(ipm.status, LpvNormStatus::kBounded) << name << "\n" << ipm.FullReport();
+    EXPECT_EQ(ipm.sdp.status, sdp::SdpStatus::kOptimal) << name << "\n" << ipm.sdp.FullReport();
+    EXPECT_LE(ipm.sdp.gap, 1e-6) << name;
+    expect_cvxopt_agrees(sdpa, ipm.sdp.primal_objective, name);
+    o.sdp = backend(sdp::SdpBackend::kDsdp);
+    const LpvNormResult dsdp = lpv_norm(sys, o);
+    ASSERT_TRUE(dsdp.sdp.usable()) << name << "\n" << dsdp.sdp.FullReport();
+    // DSDP's verified point is an upper bound on the optimum: not below it
+    // by more than the tolerance.
+    EXPECT_GE(dsdp.sdp.primal_objective, ipm.sdp.primal_objective * (1.0 - 1e-6)) << name;
   }
 }
 

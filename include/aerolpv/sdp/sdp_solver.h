@@ -61,9 +61,9 @@ std::string_view to_string(SdpStatus status);
 /// independent eigenvalue check of every LMI.
 enum class SdpBackend {
   /// aerolpv's primal-dual interior-point method (Nesterov-Todd scaling,
-  /// Mehrotra predictor-corrector), written for many small dense blocks.
+  /// Mehrotra predictor-corrector), written for many small dense blocks; the default.
   kInteriorPoint,
-  /// DSDP 5.8 (Benson & Ye's dual-scaling method, Debian's libdsdp); the default.
+  /// DSDP 5.8 (Benson & Ye's dual-scaling method, Debian's libdsdp).
   kDsdp,
 };
 }  // namespace aerolpv::sdp
@@ -81,10 +81,9 @@ namespace aerolpv::sdp {
 std::string_view to_string(SdpBackend backend);
 
 struct SdpOptions {
-  /// The solver (both are checked the same way). DSDP stays the default
-  /// until the interior-point method also proves the synthesis stages
-  /// (docs/lpv.md, "The SDP solver").
-  SdpBackend backend = SdpBackend::kDsdp;
+  /// The solver (both are checked the same way): aerolpv's interior-point
+  /// method by default, DSDP on request (docs/lpv.md, "The SDP solver").
+  SdpBackend backend = SdpBackend::kInteriorPoint;
   double gap_tolerance = 1e-8;      ///< relative duality-gap tolerance
   int max_iterations = 200;         ///< iteration limit
   double variable_bound = 1e7;      ///< |x_i| <= bound (DSDP's y bounds; a box in the interior-point method)

@@ -174,11 +174,37 @@ void schur_complement(const IpmProblem& P, const std::vector<std::vector<FlatTer
 }
 
 
+// A symmetric n x n matrix as a vector of n (n + 1) / 2 entries (its upper
+// triangle by columns, the off-diagonal ones times sqrt 2), so that
+// <A, B> = pack(A)' pack(B).
+constexpr double kSqrt2 = 1.4142135623730951;
+
+void pack(const MatrixXd& S, double* p) {
+  const Eigen::Index n = S.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) *p++ = kSqrt2 * S(i, j);
+    *p++ = S(j, j);
+  }
+}
+
+// S -= unpack(p), for a symmetric S.
+void subtract_unpacked(const double* p, MatrixXd* S) {
+  const Eigen::Index n = S->rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) {
+      const double v = *p++ / kSqrt2;
+      (*S)(i, j) -= v;
+      (*S)(j, i) -= v;
+    }
+    (*S)(j, j) -= *p++;
+  }
+}
+
 // The scaled coefficients of one block, At_i = G' A_i G (W = G G'), as the
-// columns vec(At_i) of a matrix (one per term, in the block's term order).
+// columns pack(At_i) of a matrix (one per term, in the block's term order).
 void scaled_terms(const IpmBlock& blk, const MatrixXd& G, MatrixXd* cols) {
   const int n = blk.size, t = static_cast<int>(blk.terms.size());
-  cols->resize(n * n, t);
+  cols->resize(n * (n + 1) / 2, t);
   MatrixXd AG(n, n), At(n, n);
   for (int ti = 0; ti < t; ++ti) {
     const IpmTerm& a = blk.terms[ti];
@@ -190,7 +216,7 @@ void scaled_terms(const IpmBlock& blk, const MatrixXd& G, MatrixXd* cols) {
       if (r != c) AG.row(c) += a.value[e] * G.row(r);
     }
     At.noalias() = G.transpose().lazyProduct(AG);  // coefficient-based: no thread-dependent blocking
-    cols->col(ti) = Eigen::Map<const VectorXd>(At.data(), n * n);
+    pack(At, cols->col(ti).data());
   }
 }
 
@@ -199,19 +225,20 @@ void scaled_terms(const IpmBlock& blk, const MatrixXd& G, MatrixXd* cols) {
 // products of every pair of a block's terms), but its rounding is relative
 // to the scaled terms, not to ||W||^2 ||A_i|| ||A_j||: near the optimum,
 // where W is ill-conditioned, M stays accurate enough to be factored.
-void schur_complement_scaled(const IpmProblem& P, const std::vector<MatrixXd>& cols, MatrixXd* M) {
+// `gram` is a workspace.
+void schur_complement_scaled(const IpmProblem& P, const std::vector<MatrixXd>& cols, MatrixXd* gram, MatrixXd* M) {
   M->setZero(P.m, P.m);
   for (size_t l = 0; l < P.blocks.size(); ++l) {
     const auto& terms = P.blocks[l].terms;
     // The lower triangle by a rank update (Eigen's SYRK: one thread, a
     // fixed blocking; its GEMM picks the blocking, the order of the sums,
     // by the number of threads).
-    MatrixXd Mb = MatrixXd::Zero(cols[l].cols(), cols[l].cols());
-    Mb.selfadjointView<Eigen::Lower>().rankUpdate(cols[l].transpose());
+    gram->setZero(cols[l].cols(), cols[l].cols());
+    gram->selfadjointView<Eigen::Lower>().rankUpdate(cols[l].transpose());
     for (size_t ti = 0; ti < terms.size(); ++ti)
       for (size_t tj = ti; tj < terms.size(); ++tj) {
         const int gi = terms[ti].var, gj = terms[tj].var;
-        (*M)(std::max(gi, gj), std::min(gi, gj)) += Mb(tj, ti);
+        (*M)(std::max(gi, gj), std::min(gi, gj)) += (*gram)(tj, ti);
       }
   }
 }
@@ -219,11 +246,15 @@ void schur_complement_scaled(const IpmProblem& P, const std::vector<MatrixXd>& c
 // out_i += sum_l <At_il, S_l> (the scaled form of A(G S G')).
 void add_scaled_At(const IpmProblem& P, const std::vector<MatrixXd>& cols, const std::vector<MatrixXd>& S,
                    VectorXd* out) {
+  VectorXd p;
   for (size_t l = 0; l < P.blocks.size(); ++l) {
-    const VectorXd v = cols[l].transpose() * Eigen::Map<const VectorXd>(S[l].data(), S[l].size());
+    p.resize(cols[l].rows());
+    pack(S[l], p.data());
+    const VectorXd v = cols[l].transpose() * p;
     for (size_t ti = 0; ti < P.blocks[l].terms.size(); ++ti) (*out)(P.blocks[l].terms[ti].var) += v(ti);
   }
 }
+
 }  // namespace
 
 IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
@@ -282,6 +313,8 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
   std::vector<Scaling> sc(nb);
   std::vector<MatrixXd> Aty(nb), Rd(nb), WRdW(nb), Rc(nb), Rcs(nb), dZ(nb), dXa(nb), dZa(nb), dXs(nb), dZs(nb);
   std::vector<MatrixXd> cols(nb), RdS(nb);  // the scaled mode's coefficients and G' Rd G
+  MatrixXd gram;                            // its workspace
+  Eigen::LLT<MatrixXd> llt(m);              // the Schur complement's factor (its storage kept)
   bool scaled = false;
   double rp_before = kInf, ap_before = 0.0;  // the last step's primal residual and length
   MatrixXd M(m, m);
@@ -407,7 +440,7 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
         RdS[l].noalias() = sc[l].G.transpose().lazyProduct(Rd[l]).lazyProduct(sc[l].G);
         symmetrize(&RdS[l]);
       }
-      schur_complement_scaled(P, cols, &M);
+      schur_complement_scaled(P, cols, &gram, &M);
     } else {
       std::vector<const MatrixXd*> Ws(nb);
       for (int l = 0; l < nb; ++l) {
@@ -417,7 +450,7 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       schur_complement(P, flat, Ws, &M);
     }
     M.diagonal() += du + dw;
-    Eigen::LLT<MatrixXd> llt(M.selfadjointView<Eigen::Lower>());
+    llt.compute(M.selfadjointView<Eigen::Lower>());
     // Cholesky; near the optimum M can lose definiteness to rounding: then
     // a diagonal shift of 1e-14, 1e-12, 1e-10 times its largest diagonal.
     const double dmax = std::max(M.diagonal().maxCoeff(), 1e-300);
@@ -472,9 +505,8 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
           const auto& terms = P.blocks[l].terms;
           VectorXd dyl(terms.size());
           for (size_t ti = 0; ti < terms.size(); ++ti) dyl(ti) = dy(terms[ti].var);
-          const int n = P.blocks[l].size;
           dZs[l] = RdS[l];
-          Eigen::Map<VectorXd>(dZs[l].data(), n * n).noalias() -= cols[l] * dyl;
+          subtract_unpacked(VectorXd(cols[l] * dyl).data(), &dZs[l]);
         } else {
           dZ[l] = Rd[l];
           minus_At(dy, l, &dZ[l]);

@@ -250,30 +250,79 @@ nlohmann::json ControllerDesign::to_json() const {
           {"midpoints", mj}};
 }
 
-DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const DesignModel& dm,
-                             const Actuators& actuators, const DesignOptions& options) {
-  DesignSet set;
-  set.plant = generalized_plant(dm, actuators, options.weights);
-  const lpv::SynthesisChannels ch = study_channels();
-
+StudySyntheses study_syntheses(const Aircraft& ac, const AeroOptions& aero, const DesignModel& dm,
+                               const Actuators& actuators, const DesignOptions& options) {
+  StudySyntheses out;
+  out.plant = generalized_plant(dm, actuators, options.weights);
   // 1. LTI at the paper's point
   {
-    const auto t0 = Clock::now();
-    ControllerDesign d;
-    d.kind = DesignKind::kLti;
     TrimRequest r;
     r.mode = TrimMode::kConventional;
     r.speed_m_s = kPaperSpeed_m_s;
     r.altitude_m = kPaperAltitude_m;
     r.fixed = FixedEffector::kElevator;
     const LinearModel lin = linearize_at_trim(ac, aero, r);
-    set.paper_point_plant = generalized_plant_node(design_plant_node(lin), actuators, options.weights);
-    const auto res = lpv::synthesize_output_feedback(one_point(set.paper_point_plant, kPaperSpeed_m_s, kPaperAltitude_m),
-                                                     ch, rate_unbounded(options.synthesis));
-    take_synthesis(d, res);
+    out.paper_point_plant = generalized_plant_node(design_plant_node(lin), actuators, options.weights);
+    out.lti_note = fmt::format("trim at the paper's point: alpha {:.2f} deg, stabilizer {:.2f} deg (elevator 0)",
+                               lin.x0(StateIndex::kAlpha) * units::kRadToDeg,
+                               lin.u0(InputIndex::kStabilizer) * units::kRadToDeg);
+    out.syntheses.push_back({DesignKind::kLti, "lti", -1,
+                             one_point(out.paper_point_plant, kPaperSpeed_m_s, kPaperAltitude_m),
+                             rate_unbounded(options.synthesis)});
+  }
+  // 2. pointwise: one design at every active node
+  for (int k = 0; k < out.plant.num_nodes(); ++k) {
+    if (!out.plant.active(k)) continue;
+    out.syntheses.push_back({DesignKind::kPointwise,
+                             fmt::format("pointwise node {} ({})", k, out.plant.describe_node(k)), k,
+                             one_point(out.plant.node(k), dm.nodes[k].speed_m_s, dm.nodes[k].altitude_m),
+                             rate_unbounded(options.synthesis)});
+  }
+  // 3. LPV rate-unbounded
+  out.syntheses.push_back({DesignKind::kLpvUnbounded, "lpv_unbounded", -1, out.plant, rate_unbounded(options.synthesis)});
+  // 4. LPV rate-bounded, X(V), Y(V)
+  {
+    lpv::SynthesisOptions so = options.synthesis;
+    const int iv = out.plant.parameter_index("speed");
+    const int np = out.plant.num_parameters();
+    so.x_basis = {lpv::constant_basis(np),
+                  lpv::custom_basis(
+                      "(V-215)/45", [iv](const Eigen::VectorXd& r) { return (r(iv) - 215.0) / 45.0; },
+                      [iv, np](const Eigen::VectorXd&) {
+                        Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
+                        g(iv) = 1.0 / 45.0;
+                        return g;
+                      })};
+    so.y_basis.clear();
+    so.same_basis_for_y = true;
+    out.syntheses.push_back({DesignKind::kLpvBounded, "lpv_bounded", -1, out.plant, so});
+  }
+  return out;
+}
+
+DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const DesignModel& dm,
+                             const Actuators& actuators, const DesignOptions& options) {
+  const StudySyntheses all = study_syntheses(ac, aero, dm, actuators, options);
+  DesignSet set;
+  set.plant = all.plant;
+  set.paper_point_plant = all.paper_point_plant;
+  const lpv::SynthesisChannels ch = study_channels();
+  const auto of_kind = [&](DesignKind kind) {
+    std::vector<const StudySynthesis*> v;
+    for (const auto& s : all.syntheses)
+      if (s.kind == kind) v.push_back(&s);
+    return v;
+  };
+
+  // 1. LTI at the paper's point
+  {
+    const auto t0 = Clock::now();
+    ControllerDesign d;
+    d.kind = DesignKind::kLti;
+    const StudySynthesis& s = *of_kind(DesignKind::kLti).front();
+    take_synthesis(d, lpv::synthesize_output_feedback(s.plant, ch, s.options));
     d.syntheses = 1;
-    d.note = fmt::format("trim at the paper's point: alpha {:.2f} deg, stabilizer {:.2f} deg (elevator 0)",
-                         lin.x0(StateIndex::kAlpha) * units::kRadToDeg, lin.u0(InputIndex::kStabilizer) * units::kRadToDeg);
+    d.note = all.lti_note;
     d.synthesis_time_s = seconds_since(t0);
     set.designs.push_back(std::move(d));
   }
@@ -282,27 +331,21 @@ DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const 
     const auto t0 = Clock::now();
     ControllerDesign d;
     d.kind = DesignKind::kPointwise;
-    const lpv::SynthesisOptions so = rate_unbounded(options.synthesis);
-    std::vector<lti::StateSpace> nodal;
+    std::vector<lti::StateSpace> nodal(set.plant.num_nodes());
     d.ok = true;
     d.gamma_bound = 0.0;
     d.gamma_optimal = 0.0;
     lti::StateSpace filler;
-    for (int k = 0; k < set.plant.num_nodes(); ++k) {
-      if (!set.plant.active(k)) {
-        nodal.emplace_back();
-        continue;
-      }
-      const auto res = lpv::synthesize_output_feedback(
-          one_point(set.plant.node(k), dm.nodes[k].speed_m_s, dm.nodes[k].altitude_m), ch, so);
+    for (const StudySynthesis* s : of_kind(DesignKind::kPointwise)) {
+      const auto res = lpv::synthesize_output_feedback(s->plant, ch, s->options);
       ++d.syntheses;
       if (!res.ok()) {
         d.ok = false;
-        d.message = fmt::format("node {}: {}", set.plant.describe_node(k), res.message);
+        d.message = fmt::format("node {}: {}", set.plant.describe_node(s->node), res.message);
       }
       d.gamma_bound = std::max(d.gamma_bound, res.gamma);
       d.gamma_optimal = std::max(d.gamma_optimal, res.gamma_optimal);
-      nodal.push_back(res.controller.num_nodes() > 0 ? res.controller.node(0) : lti::StateSpace{});
+      nodal[s->node] = res.controller.num_nodes() > 0 ? res.controller.node(0) : lti::StateSpace{};
       if (filler.num_states() == 0 && res.controller.num_nodes() > 0) filler = res.controller.node(0);
     }
     for (int k = 0; k < set.plant.num_nodes(); ++k) {
@@ -326,35 +369,13 @@ DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const 
     d.synthesis_time_s = seconds_since(t0);
     set.designs.push_back(std::move(d));
   }
-  // 3. LPV rate-unbounded
-  {
+  // 3. LPV rate-unbounded, 4. LPV rate-bounded, X(V), Y(V)
+  for (DesignKind kind : {DesignKind::kLpvUnbounded, DesignKind::kLpvBounded}) {
     const auto t0 = Clock::now();
     ControllerDesign d;
-    d.kind = DesignKind::kLpvUnbounded;
-    take_synthesis(d, lpv::synthesize_output_feedback(set.plant, ch, rate_unbounded(options.synthesis)));
-    d.syntheses = 1;
-    d.synthesis_time_s = seconds_since(t0);
-    set.designs.push_back(std::move(d));
-  }
-  // 4. LPV rate-bounded, X(V), Y(V)
-  {
-    const auto t0 = Clock::now();
-    ControllerDesign d;
-    d.kind = DesignKind::kLpvBounded;
-    lpv::SynthesisOptions so = options.synthesis;
-    const int iv = set.plant.parameter_index("speed");
-    const int np = set.plant.num_parameters();
-    so.x_basis = {lpv::constant_basis(np),
-                  lpv::custom_basis(
-                      "(V-215)/45", [iv](const Eigen::VectorXd& r) { return (r(iv) - 215.0) / 45.0; },
-                      [iv, np](const Eigen::VectorXd&) {
-                        Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
-                        g(iv) = 1.0 / 45.0;
-                        return g;
-                      })};
-    so.y_basis.clear();
-    so.same_basis_for_y = true;
-    take_synthesis(d, lpv::synthesize_output_feedback(set.plant, ch, so));
+    d.kind = kind;
+    const StudySynthesis& s = *of_kind(kind).front();
+    take_synthesis(d, lpv::synthesize_output_feedback(s.plant, ch, s.options));
     d.syntheses = 1;
     d.synthesis_time_s = seconds_since(t0);
     set.designs.push_back(std::move(d));

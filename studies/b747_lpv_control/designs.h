@@ -103,6 +103,29 @@ struct DesignSet {
 inline constexpr double kPaperSpeed_m_s = PaperPoint::kSpeed_m_s;
 inline constexpr double kPaperAltitude_m = PaperPoint::kAltitude_m;
 
+/// One synthesis of the study as design_controllers solves it: the plant
+/// (one node for `lti` and for each `pointwise` design), the channels
+/// (study_channels()) and the options. The SDP benchmark set (bench/sdp)
+/// solves the same list.
+struct StudySynthesis {
+  DesignKind kind = DesignKind::kLti;
+  std::string name;  ///< e.g. "lti", "pointwise node 3 (speed = 237.5, altitude = 5000)", "lpv_bounded"
+  int node = -1;     ///< pointwise: the node of the design grid
+  lpv::GriddedLpvSystem plant;
+  lpv::SynthesisOptions options;
+};
+
+/// The generalized plant and every synthesis of the four designs, in
+/// kAllDesigns order (pointwise: one per active node, in node order).
+struct StudySyntheses {
+  lpv::GriddedLpvSystem plant;
+  lti::StateSpace paper_point_plant;
+  std::vector<StudySynthesis> syntheses;
+  std::string lti_note;  ///< the paper-point trim of the `lti` design
+};
+StudySyntheses study_syntheses(const Aircraft& ac, const AeroOptions& aero, const DesignModel& design,
+                               const Actuators& actuators, const DesignOptions& options);
+
 DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const DesignModel& design,
                              const Actuators& actuators, const DesignOptions& options);
 

@@ -12,6 +12,6 @@ endif()
 # The SDP benchmark set (bench/sdp/bench_sdp_set.cc, docs/performance.md): a
 # program of its own (it writes files and runs bench/sdp_cvxopt.py).
 add_executable(aerolpv_bench_sdp ${CMAKE_CURRENT_SOURCE_DIR}/sdp/bench_sdp_set.cc)
-target_link_libraries(aerolpv_bench_sdp PRIVATE aerolpv)
+target_link_libraries(aerolpv_bench_sdp PRIVATE aerolpv aerolpv_studies)
 target_compile_options(aerolpv_bench_sdp PRIVATE ${AEROLPV_WARNINGS})
 target_compile_definitions(aerolpv_bench_sdp PRIVATE AEROLPV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,7 +13,11 @@
 //   with rate bound 0.1 and the basis [1 d d^2 d^3];
 // * the Wu et al. rotation synthesis, state and output feedback
 //   (examples/lpv/rotation_problem.json, tests/fixtures/lpv/rotation_state_feedback.json):
-//   the stage-1 SDP, and the whole synthesis.
+//   the stage-1 SDP, and the whole synthesis;
+// * the syntheses of the 747 control study (studies/b747_lpv_control,
+//   study_syntheses, with the study's own options): the LTI design at the
+//   paper's point, the pointwise design at each of the 13 active nodes, and
+//   the rate-unbounded and rate-bounded LPV designs.
 //
 // For each problem: aerolpv's time (the SDP: conversion, solve and
 // verification, as SdpSummary measures them, steady clock; and the whole
@@ -37,6 +41,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -46,11 +51,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "aerolpv/aircraft/aircraft_loader.h"
 #include "aerolpv/lpv/basis.h"
 #include "aerolpv/lpv/lpv_norm.h"
 #include "aerolpv/lpv/lpv_system_file.h"
 #include "aerolpv/lpv/synthesis_problem.h"
 #include "aerolpv/lti/state_space.h"
+#include "b747_lpv_control/design_model.h"
+#include "b747_lpv_control/designs.h"
+#include "b747_lpv_control/interconnection.h"
+#include "b747_lpv_control/study.h"
 
 namespace {
 
@@ -119,8 +129,8 @@ struct Problem {
   lpv::GriddedLpvSystem system;
   std::vector<int> powers;  // basis rho^k; empty: constant P
   fs::path system_file;
-  // synthesis problems
-  fs::path synthesis_file;
+  // synthesis problems (its SDP options but the backend are the problem's own)
+  std::shared_ptr<const lpv::SynthesisProblem> synthesis;
 };
 
 struct Outcome {
@@ -160,13 +170,14 @@ Outcome run_norm(const Problem& pr, const sdp::SdpOptions& sdp_options, int repe
 }
 
 // The stage-1 SDP of a synthesis (back-off 0) and the whole synthesis with
-// the problem's own options; the SDPA export of stage 1 for cvxopt.
-Outcome run_synthesis(const Problem& pr, const sdp::SdpOptions& sdp_options, int repeats, const fs::path& sdpa) {
+// the problem's own options (the backend set); the SDPA export of stage 1
+// for cvxopt.
+Outcome run_synthesis(const Problem& pr, sdp::SdpBackend backend, int repeats, const fs::path& sdpa) {
   Outcome out;
   std::vector<double> sdp_times, whole;
   for (int r = 0; r < repeats; ++r) {
-    lpv::SynthesisProblem p = lpv::read_synthesis_problem(pr.synthesis_file);
-    p.options.sdp = sdp_options;
+    lpv::SynthesisProblem p = *pr.synthesis;
+    p.options.sdp.backend = backend;
     const double c0 = cpu_seconds();
     const lpv::SynthesisResult res = lpv::solve_synthesis_problem(p);
     whole.push_back(cpu_seconds() - c0);
@@ -180,13 +191,38 @@ Outcome run_synthesis(const Problem& pr, const sdp::SdpOptions& sdp_options, int
     out.lmis = res.stage1.num_lmis;
   }
   // The export: stage 1 only (back-off 0 leaves no stage 2).
-  lpv::SynthesisProblem p = lpv::read_synthesis_problem(pr.synthesis_file);
-  p.options.sdp = sdp_options;
+  lpv::SynthesisProblem p = *pr.synthesis;
+  p.options.sdp.backend = backend;
   p.options.backoff = 0.0;
   p.options.sdp.sdpa_path = sdpa;
   (void)lpv::solve_synthesis_problem(p);
   out.sdp_s = median(sdp_times);
   out.whole_cpu_s = median(whole);
+  return out;
+}
+
+// The 747 control study's syntheses, as the study sets them up.
+std::vector<Problem> control_study_problems() {
+  namespace bc = studies::b747_control;
+  const Aircraft ac = load_b747(fs::path(AEROLPV_BENCH_SOURCE_DIR) / "data");
+  const bc::ControlStudyOptions o;
+  const AeroOptions aero = bc::study_aero_options();
+  const bc::DesignModel dm = bc::build_design_model(ac, aero, o.envelope);
+  const bc::StudySyntheses all = bc::study_syntheses(ac, aero, dm, bc::study_actuators(ac), o.design);
+  std::vector<Problem> out;
+  for (const bc::StudySynthesis& s : all.syntheses) {
+    auto p = std::make_shared<lpv::SynthesisProblem>();
+    p->name = "747 control study, " + s.name;
+    p->plant = s.plant;
+    p->channels = bc::study_channels();
+    p->controller = lpv::ControllerKind::kOutputFeedback;
+    p->options = s.options;
+    Problem pr;
+    pr.name = p->name + ", stage 1";
+    pr.family = "747 control study";
+    pr.synthesis = std::move(p);
+    out.push_back(std::move(pr));
+  }
   return out;
 }
 
@@ -256,10 +292,16 @@ int main(int argc, char** argv) {
     problems.push_back({"LPVTools grid analysis, rate 0.1, [1 d d^2 d^3]", "grid analysis", H, {0, 1, 2, 3}, file, {}});
   }
   const fs::path src = AEROLPV_BENCH_SOURCE_DIR;
+  const auto from_file = [](const fs::path& file) {
+    return std::make_shared<const lpv::SynthesisProblem>(lpv::read_synthesis_problem(file));
+  };
   problems.push_back({"Wu rotation, state feedback, stage 1", "synthesis", {}, {}, {},
-                      src / "tests/fixtures/lpv/rotation_state_feedback.json"});
+                      from_file(src / "tests/fixtures/lpv/rotation_state_feedback.json")});
   problems.push_back({"Wu rotation, output feedback, stage 1", "synthesis", {}, {}, {},
-                      src / "examples/lpv/rotation_problem.json"});
+                      from_file(src / "examples/lpv/rotation_problem.json")});
+  if (!quick) {
+    for (Problem& p : control_study_problems()) problems.push_back(std::move(p));
+  }
 
   json manifest = {{"problems", json::array()}};
   std::vector<Outcome> ours;
@@ -267,7 +309,7 @@ int main(int argc, char** argv) {
     const Problem& pr = problems[i];
     Outcome o;
     json entry = {{"name", pr.name}};
-    if (pr.synthesis_file.empty()) {
+    if (pr.synthesis == nullptr) {
       o = run_norm(pr, sdp_options, repeats);
       entry["kind"] = "norm";
       entry["system"] = pr.system_file.string();
@@ -275,7 +317,7 @@ int main(int argc, char** argv) {
       entry["strictness"] = lpv::LpvNormOptions().strictness;
     } else {
       const fs::path sdpa = out_dir / fmt::format("synthesis_{}.dat-s", i);
-      o = run_synthesis(pr, sdp_options, repeats, sdpa);
+      o = run_synthesis(pr, sdp_options.backend, repeats, sdpa);
       entry["kind"] = "sdpa";
       entry["sdpa"] = sdpa.string();
     }
@@ -344,7 +386,7 @@ int main(int argc, char** argv) {
       // (nodal H-infinity norms and the certification included) for the
       // norm problems, robust to the load of a shared machine; the stage-1
       // SDP time for the syntheses.
-      const double ours_s = problems[i].synthesis_file.empty() ? o.whole_cpu_s : o.sdp_s;
+      const double ours_s = problems[i].synthesis == nullptr ? o.whole_cpu_s : o.sdp_s;
       if (ours_s > 0.0) {
         const double q = ct / ours_s;
         ratio = fmt::format("{:.1f}", q);

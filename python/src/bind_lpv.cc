@@ -170,7 +170,7 @@ void bind_basis(py::module_& m) {
 }
 
 void bind_analysis_synthesis(py::module_& m) {
-  bind_options<sdp::SdpOptions>(m, "SdpOptions", "Options of the SDP solver (DSDP) and of its independent LMI check.");
+  bind_options<sdp::SdpOptions>(m, "SdpOptions", "Options of the SDP solver (interior_point, the default, or dsdp) and of its independent LMI check.");
   bind_options<lpv::LpvNormOptions>(m, "LpvNormOptions", "Options of lpv_norm: the basis of P(rho), the strictness, the SDP.")
       .def_readwrite("basis", &lpv::LpvNormOptions::basis, "basis functions of P(rho); empty: constant P");
   py::class_<lpv::LpvNormResult>(m, "LpvNormResult", "LPV induced-L2 bounds: certified upper bound, nodal lower bound, SDP summary.")

@@ -388,12 +388,18 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       best.u = u;
       best.w = w;
     }
+    // Converged first: a converged iterate is never reported as a stall.
+    if (merit <= 1.0) {
+      res.outcome = IpmOutcome::kOptimal;
+      res.message = fmt::format("converged: relative gap {:.2e}, primal/dual residuals {:.2e}/{:.2e}",
+                                res.relative_gap, res.primal_infeasibility, res.dual_infeasibility);
+      break;
+    }
     if (merit < 0.7 * progress_merit) {
       progress_merit = merit;
       progress_iter = iter;
     } else if (best_merit <= 1e4 && iter - progress_iter >= 8) {
       res = best;
-      res.X = best.X;
       res.outcome = best_merit <= kReducedAccuracy ? IpmOutcome::kOptimalReducedAccuracy : IpmOutcome::kStalled;
       res.message = fmt::format("no progress for 8 iterations after iteration {} (relative gap {:.2e}, "
                                 "primal/dual residuals {:.2e}/{:.2e}{})", progress_iter, res.relative_gap,
@@ -401,12 +407,6 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
                                 best_merit <= kReducedAccuracy ? fmt::format(": within {:g} times the tolerances",
                                                                              kReducedAccuracy) : std::string());
       return res;
-    }
-    if (merit <= 1.0) {
-      res.outcome = IpmOutcome::kOptimal;
-      res.message = fmt::format("converged: relative gap {:.2e}, primal/dual residuals {:.2e}/{:.2e}",
-                                res.relative_gap, res.primal_infeasibility, res.dual_infeasibility);
-      break;
     }
     // (D) infeasible: X, u, w >= 0 with A(X) + u - w ~ 0 and a negative
     // objective, so that pobj + sqrt(m) bound ||A(X) + u - w|| < 0 (a Farkas

@@ -29,8 +29,12 @@
 // kOptimalReducedAccuracy when its best iterate is within 10 times every
 // tolerance, otherwise as kStalled.
 //
-// One thread, a fixed order of every sum (no product whose blocking depends
-// on the thread count): the result is the same bit for bit on every run.
+// One thread, a fixed order of every sum: the scaled mode's products are
+// coefficient-based or Eigen's one-thread rank update, and the remaining
+// general products are of single blocks, whose depth Eigen does not split
+// between threads below about 248 rows (the toolkit's blocks are far
+// smaller; ReliabilityDeterminism checks 1 and 2 threads). The result is the
+// same bit for bit on every run.
 #pragma once
 
 #include <string>
@@ -61,7 +65,7 @@ struct IpmProblem {
 };
 
 struct IpmOptions {
-  double gap_tolerance = 1e-8;          ///< relative gap |pobj - dobj| / (1 + |pobj| + |dobj|)
+  double gap_tolerance = 1e-8;          ///< relative gap: complementarity <X, Z> + box terms over (1 + |pobj| + |dobj|)
   double feasibility_tolerance = 1e-8;  ///< relative primal and dual residuals
   int max_iterations = 200;
   bool verbose = false;                 ///< one line per iteration to stdout

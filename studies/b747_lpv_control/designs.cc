@@ -302,7 +302,9 @@ StudySyntheses study_syntheses(const Aircraft& ac, const AeroOptions& aero, cons
 
 DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const DesignModel& dm,
                              const Actuators& actuators, const DesignOptions& options) {
+  const auto t_setup = Clock::now();
   const StudySyntheses all = study_syntheses(ac, aero, dm, actuators, options);
+  const double setup_s = seconds_since(t_setup);  // the plant and the paper-point trim, counted with the LTI design
   DesignSet set;
   set.plant = all.plant;
   set.paper_point_plant = all.paper_point_plant;
@@ -323,7 +325,7 @@ DesignSet design_controllers(const Aircraft& ac, const AeroOptions& aero, const 
     take_synthesis(d, lpv::synthesize_output_feedback(s.plant, ch, s.options));
     d.syntheses = 1;
     d.note = all.lti_note;
-    d.synthesis_time_s = seconds_since(t0);
+    d.synthesis_time_s = setup_s + seconds_since(t0);
     set.designs.push_back(std::move(d));
   }
   // 2. pointwise designs, balanced and interpolated

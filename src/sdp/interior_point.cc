@@ -529,9 +529,10 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       }
     };
 
-    // Predictor (affine scaling): Rc = -X.
+    // Predictor (affine scaling): Rc = -X. (The unscaled Rc enters only the
+    // fast mode's right-hand side.)
     for (int l = 0; l < nb; ++l) {
-      Rc[l] = -X[l];
+      if (!scaled) Rc[l] = -X[l];
       Rcs[l] = -sc[l].lambda.asDiagonal().toDenseMatrix();
     }
     direction(-u, -w);
@@ -567,8 +568,10 @@ IpmResult solve_interior_point(const IpmProblem& P, const IpmOptions& options) {
       for (int j = 0; j < k; ++j)
         for (int i = 0; i < k; ++i) R(i, j) *= 2.0 / (s.lambda(i) + s.lambda(j));
       symmetrize(&R);
-      Rc[l] = s.G * R * s.G.transpose();
-      symmetrize(&Rc[l]);
+      if (!scaled) {
+        Rc[l] = s.G * R * s.G.transpose();
+        symmetrize(&Rc[l]);
+      }
       Rcs[l] = std::move(R);
     }
     const VectorXd Rcu = (VectorXd::Constant(m, smu) - u.cwiseProduct(zu) - ddua.cwiseProduct(dzua)).cwiseQuotient(zu);
